@@ -108,7 +108,7 @@ void run_variant(const std::string& variant, const std::string& which, const std
           << ps << ',' << real_pairs * evals << ',' << checked_pairs * evals << ',' << real_pairs / n << ','
           << double(sim.memory_bytes()) / n << ',' << ph.neighbours / steps << ',' << ph.rates / steps << ','
           << ph.dt / steps << ',' << ph.integrate / steps << ',' << ph.filter / steps << ',' << ph.health / steps
-          << '\n';
+          << '\n' << std::flush;
       std::printf("%-12s N=%9d dx=%.4f h/dx=%.1f  %.3e particle-steps/s  %.1f nb/p  %.0f B/p  per step: nb %.2f ms, rates %.2f ms, "
                   "integrate %.2f ms, health %.2f ms\n",
                   variant.c_str(), n, dx, r, ps, real_pairs / n, double(sim.memory_bytes()) / n, ph.neighbours / steps * 1e3,

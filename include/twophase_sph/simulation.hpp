@@ -77,10 +77,13 @@ struct simulation_parameters {
 
 /// A weakly-compressible SPH simulation.
 /// \tparam Dim 2 or 3. \tparam Real float or double.
-/// \tparam Physics single_phase<...> (physics/single_phase.hpp).
+/// \tparam Physics single_phase<...> (physics/single_phase.hpp) or two_phase<...>
+///         (physics/two_phase.hpp; its simulation is in two_phase_simulation.hpp).
 /// \tparam Space memory::device (thrust's device system, default) or memory::host.
-template <int Dim, class Real, class Physics, class Space = memory::device>
+template <int Dim, class Real, class Physics, class Space = memory::device, bool TwoPhase = Physics::is_two_phase>
 class simulation {
+  static_assert(!TwoPhase, "twophase_sph: a two_phase simulation needs #include <twophase_sph/two_phase_simulation.hpp>");
+
  public:
   using field_types = typename Physics::field_types;
   using set_type = particle_set<Dim, Real, field_types, Space>;

@@ -80,6 +80,33 @@ struct wall_distance : detail::real_scalar { static constexpr const char* label 
 /// Sub-particle-scale stress over density, τ/ρ (m²/s²), of the Smagorinsky SPS model.
 struct sps_stress : detail::real_symmetric_tensor { static constexpr const char* label = "sps_stress"; };
 
+// --- two-phase fields (two_phase physics only) ---------------------------------------------
+/// Sediment volume V_s = α_s V carried by the particle (m³ in 3D, m² in 2D). The conserved
+/// sediment variable: Σ V_s changes only by round-off (pairwise antisymmetric fluxes).
+struct sediment_volume : detail::real_scalar { static constexpr const char* label = "sediment_volume"; };
+/// Sediment volume fraction α_s = V_s (α_fρ_f) / m_f (derived after every update).
+struct sediment_fraction : detail::real_scalar { static constexpr const char* label = "sediment_fraction"; };
+/// Sediment velocity u_s (m/s).
+struct sediment_velocity : detail::real_vector { static constexpr const char* label = "sediment_velocity"; };
+/// Sediment volume at the start of the time step (integrator state).
+struct sediment_volume_start : detail::real_scalar { static constexpr const char* label = "sediment_volume_start"; };
+/// Sediment velocity at the start of the time step (integrator state).
+struct sediment_velocity_start : detail::real_vector { static constexpr const char* label = "sediment_velocity_start"; };
+/// dV_s/dt from the last force evaluation.
+struct sediment_volume_rate : detail::real_scalar { static constexpr const char* label = "sediment_volume_rate"; };
+/// du_s/dt without the drag (the drag is integrated exactly by the integrator), m/s².
+struct sediment_acceleration : detail::real_vector { static constexpr const char* label = "sediment_acceleration"; };
+/// Sediment (inter-granular) pressure p_s (Pa).
+struct sediment_pressure : detail::real_scalar { static constexpr const char* label = "sediment_pressure"; };
+/// Kinematic sediment stress τ_s = (ν_s + ν_t,s)(∇u_s + ∇u_sᵀ) − (p_s/ρ_s) δ (m²/s²).
+struct sediment_stress : detail::real_symmetric_tensor { static constexpr const char* label = "sediment_stress"; };
+/// Water partial stress α_fρ_f τ_f^SPS = α_fρ_f ν_t,f (∇u_f + ∇u_fᵀ) (Pa).
+struct water_stress : detail::real_symmetric_tensor { static constexpr const char* label = "water_stress"; };
+/// Turbulent (SPS) viscosity of the water ν_t,f (m²/s).
+struct turbulent_viscosity : detail::real_scalar { static constexpr const char* label = "turbulent_viscosity"; };
+/// Largest kinematic viscosity acting on the particle (ν_s, ν_t), for the viscous time-step limit.
+struct max_viscosity : detail::real_scalar { static constexpr const char* label = "max_viscosity"; };
+
 /// Values of the `kind` field.
 enum class particle_kind : std::uint8_t { fluid = 0, wall = 1 };
 

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace twophase_sph::scenes {
@@ -32,6 +33,13 @@ struct scene {
   /// and distance to it, for no-slip viscosity (set by measure_walls_against).
   std::vector<vec<Dim, Real>> wall_normal;
   std::vector<Real> wall_distance;
+  /// Two-phase scenes only (empty: no sediment): initial sediment volume fraction α_s of each
+  /// particle, in [0, 1); walls must hold 0.
+  std::vector<Real> sediment_fraction;
+  /// Optional initial pressure of each particle (Pa); empty: hydrostatic water,
+  /// ρ_f0 |g| (surface_level − z). Two-phase scenes with heavy sediment set the mixture's
+  /// hydrostatic pressure here (see scenes/sediment_scenes.hpp).
+  std::vector<Real> pressure;
 
   /// Sets wall_normal and wall_distance of every wall particle from the fluid region [lo, hi]:
   /// the surface point nearest to the particle (periodic axes of `box` are ignored).
@@ -110,6 +118,22 @@ struct scene {
     if (velocity.size() != position.size() || kind.size() != position.size())
       throw std::invalid_argument("twophase_sph: scene arrays position/velocity/kind differ in length");
     if (count(fields::particle_kind::fluid) == 0) throw std::invalid_argument("twophase_sph: the scene has no fluid particles");
+    if (!sediment_fraction.empty() && sediment_fraction.size() != position.size())
+      throw std::invalid_argument("twophase_sph: scene sediment_fraction must be empty or hold one value per particle");
+    if (!pressure.empty() && pressure.size() != position.size())
+      throw std::invalid_argument("twophase_sph: scene pressure must be empty or hold one value per particle");
+    for (std::size_t i = 0; i < sediment_fraction.size(); ++i) {
+      const Real a = sediment_fraction[i];
+      if (!(a >= Real(0) && a < Real(1)) || (a > Real(0) && kind[i] != std::uint8_t(fields::particle_kind::fluid))) {
+        std::ostringstream os;
+        os << "twophase_sph: scene particle " << i << " has sediment fraction " << a
+           << " (allowed: [0, 1) for fluid particles, 0 for walls)";
+        throw std::invalid_argument(os.str());
+      }
+    }
+    for (std::size_t i = 0; i < pressure.size(); ++i)
+      if (!std::isfinite(double(pressure[i])))
+        throw std::invalid_argument("twophase_sph: scene pressure of particle " + std::to_string(i) + " is not finite");
     for (std::size_t i = 0; i < position.size(); ++i) {
       const auto x = box.wrap(position[i]);
       if (!box.contains(x)) {

@@ -6,13 +6,20 @@
 ///   γ(α_s) = (ρ_s − ρ_f) g (1 − α_s)^(2−n) / ω_s,   n = 2.65,
 /// the form for which a uniform suspension in still water settles with the hindered slip
 /// w(α_s) = ω_s (1 − α_s)^(n−1): the slip exponent 1.65 of the talk's 1-D settling law. The
-/// relaxation time ρ_s/γ (1e-4 … 1e-2 s for sand) must be resolved or treated semi-analytically.
+/// relaxation time ρ_s/γ (1e-4 … 1e-2 s for sand) must be resolved or treated semi-analytically:
+/// the two-phase integrator integrates the drag exactly over each step (integrators/
+/// two_phase_predictor_corrector.hpp), so it does not limit Δt.
+///
+/// Neutrally buoyant grains (ρ_s = ρ_f) still feel drag, but ω_s = 0 there: set `gamma0`
+/// directly (e.g. `stokes_drag_coefficient(d, μ)` = 18 μ/d², the Stokes drag per unit grain
+/// volume); γ(α_s) = γ0 (1 − α_s)^(2−n) whichever way γ0 is given.
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace twophase_sph::closures {
 
@@ -25,20 +32,44 @@ struct hindered_settling_drag {
     Real omega_s = Real(0.02); ///< single-grain settling velocity (m/s); see settling_velocity_*
     Real n = Real(2.65);       ///< hindrance exponent (Wen & Yu 1966; the talk's 1.65 = n − 1)
     Real alpha_cap = Real(0.635);  ///< α_s used at most in (1 − α_s)^(2−n) (random close packing)
+    /// > 0: the dilute drag coefficient γ0 (kg/(m³ s)) itself, overriding (ρ_s − ρ_f) g / ω_s.
+    Real gamma0 = Real(0);
   };
   static constexpr const char* name = "hindered_settling";
   params prm;
 
+  /// The dilute drag coefficient γ(0) (kg/(m³ s)).
+  TWOPHASE_SPH_FORCEINLINE Real gamma_dilute() const {
+    return prm.gamma0 > Real(0) ? prm.gamma0 : (prm.rho_s - prm.rho_f) * prm.g / prm.omega_s;
+  }
   /// γ(α_s) in kg/(m³ s).
   TWOPHASE_SPH_FORCEINLINE Real gamma(Real alpha_s) const {
     const Real a = alpha_s < Real(0) ? Real(0) : (alpha_s > prm.alpha_cap ? prm.alpha_cap : alpha_s);
-    return (prm.rho_s - prm.rho_f) * prm.g * std::pow(Real(1) - a, Real(2) - prm.n) / prm.omega_s;
+    return gamma_dilute() * std::pow(Real(1) - a, Real(2) - prm.n);
+  }
+  /// Throws std::invalid_argument naming the parameter out of range.
+  void validate() const {
+    auto bad = [](const char* w) { throw std::invalid_argument(std::string("twophase_sph: drag parameter ") + w); };
+    if (!(prm.rho_s > Real(0) && prm.rho_f > Real(0))) bad("rho_s and rho_f must be positive");
+    if (!(prm.n >= Real(1) && prm.n <= Real(6))) bad("n (hindrance exponent) must be in [1, 6]");
+    if (!(prm.alpha_cap > Real(0) && prm.alpha_cap < Real(1))) bad("alpha_cap must be in (0, 1)");
+    if (!(prm.gamma0 >= Real(0))) bad("gamma0 must be >= 0 (0: from omega_s)");
+    if (prm.gamma0 == Real(0) && !(prm.omega_s > Real(0)))
+      bad("omega_s must be positive (or give gamma0, e.g. for neutrally buoyant grains)");
+    if (prm.gamma0 == Real(0) && !(prm.rho_s > prm.rho_f))
+      bad("needs rho_s > rho_f to derive gamma from omega_s; for neutrally buoyant grains set gamma0");
   }
   /// Terminal slip speed |u_f − u_s| of a uniform suspension: ω_s (1 − α_s)^(n−1).
   TWOPHASE_SPH_FORCEINLINE Real terminal_slip(Real alpha_s) const {
     return prm.omega_s * std::pow(Real(1) - alpha_s, prm.n - Real(1));
   }
 };
+
+/// Stokes drag per unit grain volume, 18 μ/d² (kg/(m³ s)): γ0 for grains at small Reynolds number.
+inline double stokes_drag_coefficient(double d, double mu = 1e-3) {
+  if (!(d > 0 && mu > 0)) throw std::invalid_argument("stokes_drag_coefficient: needs d > 0 and mu > 0");
+  return 18 * mu / (d * d);
+}
 
 /// Settling velocity of one grain (m/s) by Cheng (1997): ω = (ν/d)[(25 + 1.2 d*²)^½ − 5]^1.5,
 /// d* = d [(s − 1) g / ν²]^⅓, s = ρ_s/ρ_f. Throws std::invalid_argument for non-positive input.

@@ -3,7 +3,7 @@
 ///   ρ* = α_fρ_f + α_s ρ_f0,   p = (ρ_f0 c0² / ξ) · (ρ*/(α_fρ_f)) · [(ρ*/ρ_f0)^ξ − 1],  ξ = 7.
 /// Sediment is incompressible, so only the water in a particle can be compressed; at rest with
 /// uncompressed water (α_fρ_f = (1 − α_s) ρ_f0) ρ* = ρ_f0 and p = 0 whatever α_s, and with no
-/// sediment (α_s = 0) it is Tait's equation. Not yet used by a simulation (two-phase issue).
+/// sediment (α_s = 0) it is Tait's equation.
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
@@ -37,6 +37,28 @@ struct mixture_tait {
       rx = std::pow(r, prm.xi);
     }
     return b * (rho_star / water_partial_density) * (rx - Real(1));
+  }
+  /// Sound speed bound for the time step: c0 (ρ*/ρ_f0)^((ξ−1)/2). (At rest the mixture's bulk
+  /// modulus is ρ_f0 c0² whatever α_s, and its density ρ_m ≥ ρ_f0 for sediment heavier than
+  /// water, so its true sound speed is at most c0.)
+  TWOPHASE_SPH_FORCEINLINE Real sound_speed(Real water_partial_density, Real alpha_s) const {
+    const Real r = (water_partial_density + alpha_s * prm.rho_f0) / prm.rho_f0;
+    return prm.c0 * (prm.xi == Real(7) ? r * r * r : std::pow(r, (prm.xi - Real(1)) / Real(2)));
+  }
+  /// The water partial density α_fρ_f for which pressure(α_fρ_f, α_s) = p (host; Newton on the
+  /// intrinsic water density, for p > −ρ_f0 c0²/ξ). Used to set up hydrostatic initial states.
+  double water_partial_density(double p, double alpha_s) const {
+    const double af = 1.0 - alpha_s;
+    double rho_f = prm.rho_f0;  // intrinsic water density
+    for (int it = 0; it < 100; ++it) {
+      const double q = af * rho_f, f = double(pressure(Real(q), Real(alpha_s))) - p;
+      const double dq = 1e-7 * q;
+      const double dfdq = (double(pressure(Real(q + dq), Real(alpha_s))) - double(pressure(Real(q - dq), Real(alpha_s)))) / (2 * dq);
+      const double step = f / (dfdq * af);
+      rho_f -= step;
+      if (std::abs(step) < 1e-12 * prm.rho_f0) break;
+    }
+    return af * rho_f;
   }
 };
 

@@ -11,7 +11,10 @@
 /// from SedFoam's sheet-flow tutorial [verified]; η = sin 30° (GPUSPH's Spinewine case
 /// [verified]); a, b, α_s0 are not known from the paper: b = 1, a = 0.1, α_s0 = 0.6 are
 /// placeholders to be replaced when the source is available (SedFoam's inactive B_φ = 1,
-/// α_max = 0.6). Not yet used by a simulation (two-phase issue).
+/// α_max = 0.6).
+///
+/// A sediment-pressure policy provides `params`, `name`, `enabled`, `needs_strain_rate`,
+/// `pressure(α_s, |S_s|)` (Pa) and `viscosity(p_s, |S_s|)` (ν_s, m²/s).
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
@@ -45,6 +48,7 @@ template <class Real>
 struct contact_pressure {
   using params = sediment_pressure_params<Real>;
   static constexpr const char* name = "contact";
+  static constexpr bool enabled = true;
   static constexpr bool needs_strain_rate = false;
   params prm;
   TWOPHASE_SPH_FORCEINLINE Real contact(Real alpha_s) const {

@@ -1,0 +1,180 @@
+/// \file two_phase_rates.hpp
+/// \brief The rates pass of the two-phase model: for every particle a (neighbours b, V_b =
+///        m_f,b/(α_fρ_f)_b, ∇_aW_ab = ∇ of W(|x_a − x_b|) at x_a, which points from a towards b):
+///
+///   d(α_fρ_f)_a/dt = (α_fρ_f)_a Σ_b V_b (u_f,a − u_f,b)·∇_aW_ab                 (all b; walls too)
+///   dV_s,a/dt      = −2 V_a Σ_b V_b { α_s,a max[w_a·∇_aW_ab, 0] + α_s,b min[w_b·∇_aW_ab, 0] }
+///                    (w = u_s − u_f; fluid b only: no sediment crosses a wall)
+///   A_f = −(1/ρ_f0) Σ_b V_b (p_a + p_b)∇_aW_ab + viscosity + (1/(α_fρ_f)_a) Σ_b V_b (T_f,a + T_f,b)·∇_aW_ab
+///         + g + (γ α_s/(α_fρ_f))_a ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
+///   A_s = −(1/ρ_s) Σ_b V_b (p_a + p_b)∇_aW_ab + Σ_b V_b [τ_s,a + τ_s,b][1 + ½ ln(α_s,b/α_s,a)]·∇_aW_ab
+///         + g − (γ_a/ρ_s) ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
+///         + 2 Σ_b V_b min[w_b·∇_aW_ab, 0] (u_s,a − u_s,b)
+/// The drag ∓γ(u_f − u_s) is left out of A_f, A_s: the integrator applies it exactly.
+///
+/// Decisions (documented against the talk, MODEL.md):
+/// - Sign convention: with ∇_aW_ab pointing from a to b, Σ_b V_b (f_b − f_a)∇_aW_ab ≈ ∇f, so the
+///   continuity sum carries a + sign (the talk's − belongs to the opposite convention).
+/// - Factor 2 in both upwind sums: an upwind sum uses only the upstream half of the kernel
+///   support, and for a smooth field it approximates ½ ∇·(α_s w) (resp. ½ (w·∇)u_s); the factor 2
+///   makes it consistent (checked by a unit test on a lattice, tests/unit/operators).
+/// - The sediment volume V_s = α_s V is integrated instead of α_s: its rate is V_a times the
+///   talk's dα_s/dt plus α_s dV_a/dt, the same semi-discrete equations, and because the flux sum
+///   is pairwise antisymmetric Σ V_s is conserved to round-off. α_s = V_s (α_fρ_f)/m_f.
+/// - Logarithms use α̃ = max(α_s, alpha_floor) (floor 1e-6, SedFoam's alphaSmall).
+/// - Stability (measured, tests/validation/test_settling_column.cpp): with the consistent factor 2
+///   the coupling of the upwind sediment flux with the symmetric pressure gradient lets pressure
+///   oscillations grow in a settling suspension (max |u_f| 0.014 → 0.4 m/s within 0.3 s in the
+///   talk's settling column, α_s0 0.2, ω_s 0.1 m/s, with or without the factor, smaller Δt not
+///   helping); the talk's mixture Shepard filter, "to damp pressure oscillation", every 10 steps
+///   keeps them at the level of the physical back-flow. two_phase therefore filters by default.
+/// - Walls: in the sediment stress sum a wall neighbour mirrors particle a (τ_b = τ_a, α_b = α_a),
+///   which holds a packed bed up against the wall; walls take no part in sediment fluxes.
+#pragma once
+
+#include "twophase_sph/closures/sediment/mixture_eos.hpp"
+#include "twophase_sph/closures/turbulence.hpp"
+#include "twophase_sph/closures/viscosity.hpp"
+#include "twophase_sph/core/fields.hpp"
+#include "twophase_sph/core/particle_view.hpp"
+#include "twophase_sph/neighbours/cell_list_view.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+namespace twophase_sph::operators {
+
+/// p_a = mixture EOS(α_fρ_f, α_s) for every particle.
+template <class View, class Real>
+struct update_mixture_pressure {
+  View v;
+  closures::mixture_tait<Real> eos;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int i) const {
+    ref<fields::pressure>(v, i) = eos.pressure(load<fields::density>(v, i), load<fields::sediment_fraction>(v, i));
+  }
+};
+
+/// Physical constants the rates pass needs besides the policies.
+template <int Dim, class Real>
+struct two_phase_constants {
+  vec<Dim, Real> gravity;  ///< gravity plus any body force per unit mass (both phases)
+  Real rho_s;              ///< grain density
+  Real alpha_floor;        ///< floor of α_s inside logarithms
+};
+
+template <int Dim, class Real, class View, class Kernel, class Viscosity, class Drag, class Turbulence,
+          bool HasStress>
+struct two_phase_rates {
+  View v;
+  neighbours::cell_list_view<Dim, Real> cells;
+  Kernel kernel;
+  Viscosity viscosity;
+  Drag drag;
+  Turbulence turbulence;
+  closures::mixture_tait<Real> eos;
+  two_phase_constants<Dim, Real> k;
+
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
+    constexpr int n_tau = Dim * (Dim + 1) / 2;
+    const std::uint8_t fluid = std::uint8_t(fields::particle_kind::fluid);
+    const vec<Dim, Real> x_a = load<fields::position>(v, a);
+    const vec<Dim, Real> uf_a = load<fields::velocity>(v, a);
+    const vec<Dim, Real> us_a = load<fields::sediment_velocity>(v, a);
+    const vec<Dim, Real> w_a = us_a - uf_a;
+    const Real q_a = load<fields::density>(v, a);
+    const Real alpha_a = load<fields::sediment_fraction>(v, a);
+    const Real p_a = load<fields::pressure>(v, a);
+    const bool fluid_a = load<fields::kind>(v, a) == fluid;
+    const Real c_a = eos.sound_speed(q_a, alpha_a);
+    const Real la = std::log(alpha_a > k.alpha_floor ? alpha_a : k.alpha_floor);
+    const Real h = kernel.h();
+    const Real* q = v.template data<fields::density>();
+    const Real* p = v.template data<fields::pressure>();
+    const Real* m = v.template data<fields::mass>();
+    const Real* alpha = v.template data<fields::sediment_fraction>();
+    const std::uint8_t* kind = v.template data<fields::kind>();
+
+    Real tau_a[n_tau] = {};
+    if constexpr (HasStress) {
+      for (int c = 0; c < n_tau; ++c) tau_a[c] = v.template data<fields::sediment_stress>(c)[a];
+    }
+    Real div = Real(0), flux = Real(0);
+    vec<Dim, Real> grad_p = vec<Dim, Real>::Zero(), visc = vec<Dim, Real>::Zero(), stress_f = vec<Dim, Real>::Zero(),
+                   stress_s = vec<Dim, Real>::Zero(), grad_ln = vec<Dim, Real>::Zero(),
+                   momentum = vec<Dim, Real>::Zero();
+    cells.for_each_neighbour(x_a, [&](int b, const vec<Dim, Real>& r_ab, Real r2) {
+      if (b == a) return;
+      const Real r = std::sqrt(r2);
+      const Real f = kernel.grad_factor(r);
+      const vec<Dim, Real> grad_w = r_ab * f;
+      const vec<Dim, Real> uf_ab = uf_a - load<fields::velocity>(v, b);
+      const Real q_b = q[b], vol_b = m[b] / q_b;
+      div += vol_b * dot<Dim, Real>(uf_ab, grad_w);
+      if (!fluid_a) return;
+      grad_p += grad_w * (vol_b * (p_a + p[b]));
+      const bool fluid_b = kind[b] == fluid;
+      vec<Dim, Real> u_visc = uf_ab;
+      if constexpr (Viscosity::no_slip_walls) {
+        if (!fluid_b) {
+          const Real d_b = load<fields::wall_distance>(v, b);
+          const Real d_a = dot<Dim, Real>(r_ab, load<fields::wall_normal>(v, b)) - d_b;
+          u_visc = uf_ab * viscosity.beta(d_a, d_b);
+        }
+      }
+      const Real c_ab = Real(0.5) * (c_a + eos.sound_speed(q_b, alpha[b]));
+      visc += viscosity.acceleration(closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, q_a, q_b, m[b], c_ab, h});
+      if constexpr (Turbulence::enabled) {
+        for (int i = 0; i < Dim; ++i)
+          for (int j = 0; j < Dim; ++j) {
+            const int c = closures::symmetric_index<Dim>(i, j);
+            stress_f[i] += vol_b * (v.template data<fields::water_stress>(c)[a] + v.template data<fields::water_stress>(c)[b]) * grad_w[j];
+          }
+      }
+      if (!fluid_b) {
+        if constexpr (HasStress) {  // mirrored sediment stress at walls
+          for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) stress_s[i] += vol_b * Real(2) * tau_a[closures::symmetric_index<Dim>(i, j)] * grad_w[j];
+        }
+        return;
+      }
+      const Real alpha_b = alpha[b];
+      const vec<Dim, Real> w_b = load<fields::sediment_velocity>(v, b) - load<fields::velocity>(v, b);
+      const Real wa_g = dot<Dim, Real>(w_a, grad_w), wb_g = dot<Dim, Real>(w_b, grad_w);
+      flux += vol_b * (alpha_a * (wa_g > Real(0) ? wa_g : Real(0)) + alpha_b * (wb_g < Real(0) ? wb_g : Real(0)));
+      if (wb_g < Real(0)) momentum += (us_a - load<fields::sediment_velocity>(v, b)) * (vol_b * wb_g);
+      if constexpr (HasStress || Turbulence::enabled) {
+        const Real ln_ratio = std::log(alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor) - la;
+        if constexpr (HasStress) {
+          const Real weight = vol_b * (Real(1) + Real(0.5) * ln_ratio);
+          for (int i = 0; i < Dim; ++i)
+            for (int j = 0; j < Dim; ++j) {
+              const int c = closures::symmetric_index<Dim>(i, j);
+              stress_s[i] += weight * (tau_a[c] + v.template data<fields::sediment_stress>(c)[b]) * grad_w[j];
+            }
+        }
+        if constexpr (Turbulence::enabled) grad_ln += grad_w * (vol_b * ln_ratio);
+      }
+    });
+    ref<fields::density_rate>(v, a) = q_a * div;
+    if (!fluid_a) {
+      ref<fields::sediment_volume_rate>(v, a) = Real(0);
+      store<fields::acceleration>(v, a, vec<Dim, Real>::Zero());
+      store<fields::sediment_acceleration>(v, a, vec<Dim, Real>::Zero());
+      return;
+    }
+    const Real vol_a = m[a] / q_a;
+    ref<fields::sediment_volume_rate>(v, a) = Real(-2) * vol_a * flux;
+    vec<Dim, Real> acc_f = k.gravity - grad_p / eos.prm.rho_f0 + visc + stress_f / q_a;
+    vec<Dim, Real> acc_s = k.gravity - grad_p / k.rho_s + stress_s + momentum * Real(2);
+    if constexpr (Turbulence::enabled) {
+      const Real gamma = drag.gamma(alpha_a);
+      const Real diffusivity = load<fields::turbulent_viscosity>(v, a) / ((Real(1) - alpha_a) * turbulence.schmidt());
+      acc_f += grad_ln * (gamma * alpha_a / q_a * diffusivity);
+      acc_s -= grad_ln * (gamma / k.rho_s * diffusivity);
+    }
+    store<fields::acceleration>(v, a, acc_f);
+    store<fields::sediment_acceleration>(v, a, acc_s);
+  }
+};
+
+}  // namespace twophase_sph::operators

@@ -1,0 +1,100 @@
+/// \file two_phase.hpp
+/// \brief `two_phase<Options...>`: the continuum two-phase sediment–water model of Shi, Yu &
+///        Dalrymple (2017): one set of particles moving with the water, each carrying both phases.
+///
+/// | option | choices | default |
+/// |---|---|---|
+/// | tps::kernel<K> | kernels::wendland_c2, wendland_c4, cubic_spline, quintic_spline | wendland_c2 |
+/// | tps::cell_order<O> | neighbours::linear_order, morton_order | linear_order |
+/// | tps::viscosity<V> (water) | closures::artificial_monaghan, laminar_morris | artificial_monaghan |
+/// | tps::drag<D> | closures::hindered_settling_drag | hindered_settling_drag |
+/// | tps::sediment_pressure<P> | closures::no_sediment_pressure, contact_pressure, contact_and_collision_pressure | no_sediment_pressure |
+/// | tps::turbulence<T> | closures::no_turbulence, damped_smagorinsky | no_turbulence |
+/// | tps::density_filter<F> | filters::none, filters::shepard (the mixture Shepard filter) | filters::shepard (every 10 steps: see operators/two_phase_rates.hpp, "Stability") |
+///
+/// The equation of state is the mixture EOS (closures/sediment/mixture_eos.hpp); the integrator is
+/// the predictor–corrector with the drag integrated exactly (integrators/two_phase_predictor_corrector.hpp).
+/// A closure that is not chosen costs nothing: no field is allocated for it and no pass runs
+/// (the stress pass runs only with a sediment pressure or a turbulence model).
+#pragma once
+
+#include "twophase_sph/closures/sediment/damped_smagorinsky.hpp"
+#include "twophase_sph/closures/sediment/hindered_settling.hpp"
+#include "twophase_sph/closures/sediment/mixture_eos.hpp"
+#include "twophase_sph/closures/sediment/no_sediment_pressure.hpp"
+#include "twophase_sph/closures/sediment/sediment_pressure.hpp"
+#include "twophase_sph/physics/single_phase.hpp"
+
+#include <type_traits>
+
+namespace twophase_sph {
+
+struct drag_key {};
+struct sediment_pressure_key {};
+
+/// Wraps a policy template P<class Real> as a type (for options on precision only).
+template <template <class> class P>
+struct real_policy_family {
+  template <class Real>
+  using type = P<Real>;
+};
+
+/// Selects the interphase drag policy D<Real> (closures/sediment/hindered_settling.hpp).
+template <template <class> class D>
+struct drag : option<drag_key, real_policy_family<D>> {};
+/// Selects the sediment-pressure policy P<Real> (closures/sediment/).
+template <template <class> class P>
+struct sediment_pressure : option<sediment_pressure_key, real_policy_family<P>> {};
+
+/// The two-phase physics. See the file comment for the options.
+template <class... Options>
+struct two_phase {
+  using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, drag_key, sediment_pressure_key,
+                               turbulence_key, density_filter_key>;
+  static_assert(check_options<accepted, Options...>(), "twophase_sph: invalid two_phase options (see above)");
+
+  static constexpr bool is_two_phase = true;
+  template <int Dim, class Real>
+  using kernel = typename option_value_t<kernel_key, kernels::kernel_family<kernels::wendland_c2>,
+                                         Options...>::template type<Dim, Real>;
+  using cell_order = option_value_t<cell_order_key, neighbours::linear_order, Options...>;
+  template <int Dim, class Real>
+  using viscosity = typename option_value_t<viscosity_key, policy_family<closures::artificial_monaghan>,
+                                            Options...>::template type<Dim, Real>;
+  template <class Real>
+  using drag = typename option_value_t<drag_key, real_policy_family<closures::hindered_settling_drag>,
+                                       Options...>::template type<Real>;
+  template <class Real>
+  using sediment_pressure = typename option_value_t<sediment_pressure_key,
+                                                    real_policy_family<closures::no_sediment_pressure>,
+                                                    Options...>::template type<Real>;
+  template <int Dim, class Real>
+  using turbulence = typename option_value_t<turbulence_key, policy_family<closures::no_turbulence>,
+                                             Options...>::template type<Dim, Real>;
+  using density_filter = option_value_t<density_filter_key, filters::shepard, Options...>;
+
+  static_assert(std::is_same_v<turbulence<2, float>, closures::no_turbulence<2, float>> ||
+                    std::is_same_v<turbulence<2, float>, closures::damped_smagorinsky<2, float>>,
+                "twophase_sph: two_phase takes tps::turbulence<closures::no_turbulence> or "
+                "tps::turbulence<closures::damped_smagorinsky>");
+
+  /// True when the stress pass (velocity gradients, p_s, ν_s, ν_t) must run.
+  static constexpr bool has_stress_pass = sediment_pressure<float>::enabled || turbulence<2, float>::enabled;
+
+  using base_fields = field_list<fields::position, fields::velocity, fields::density, fields::pressure, fields::mass,
+                                 fields::kind, fields::id, fields::position_start, fields::velocity_start,
+                                 fields::density_start, fields::acceleration, fields::density_rate,
+                                 fields::sediment_volume, fields::sediment_fraction, fields::sediment_velocity,
+                                 fields::sediment_volume_start, fields::sediment_velocity_start,
+                                 fields::sediment_volume_rate, fields::sediment_acceleration>;
+  using stress_fields = std::conditional_t<has_stress_pass,
+                                           field_list<fields::sediment_pressure, fields::sediment_stress,
+                                                      fields::max_viscosity>,
+                                           field_list<>>;
+  /// Every field a two-phase simulation stores (and nothing else).
+  using field_types = merge_fields_t<
+      merge_fields_t<base_fields, stress_fields>,
+      merge_fields_t<typename viscosity<2, float>::extra_fields, typename turbulence<2, float>::extra_fields>>;
+};
+
+}  // namespace twophase_sph
