@@ -1,0 +1,145 @@
+// Validation: settling of natural sand in still water against the exact solution by
+// characteristics (the talk's 1-D test; MODEL.md validation 2).
+//
+// Which transport law the model solves: it conserves sediment exactly, moves particles with the
+// water and resolves the water back-flow in a column closed at the bottom, so the net volume
+// flux (1 − α_s) u_f + α_s u_s vanishes and the sediment flux is α_s (1 − α_s) times the hindered
+// slip ω_s (1 − α_s)^1.65: the Kynch form C, α_t + [−ω_s α (1 − α)^2.65]_z = 0
+// (tests/support/settling_characteristics.hpp). The test compares with form C and reports the
+// deviation of forms A (the talk's quasi-linear law) and B (water at rest).
+//
+// Set-up: the talk's bump α_s0/2 [1 − cos 2π (z − 0.1)/0.4] on 0.1 ≤ z ≤ 0.5 m, α_s0 = 0.2,
+// free surface 0.5 m, bottom wall, periodic in x with horizontal velocities held (a 2-D column
+// of dense suspension over clear water is Rayleigh–Taylor unstable; the 1-D solution excludes
+// that), ω_s = 0.1 m/s (coarse sand), c0 = 15 m/s, times τ = ω_s t/L = 0.1 and 0.2 (t = 0.4,
+// 0.8 s; the bed is reached at τ = 0.25, breaking of form C at τ = 0.378).
+//
+// Error: relative L1, Σ_i V_i |α_i − α_C(z_i, t)| / (W ∫α0 dz) over fluid particles.
+// Tolerances:
+// - kL1Tol(dx) = 1.5 dx/L_bump · 4: the upwind flux is first order; its numerical diffusion
+//   smears a profile of length scale L = 0.4 m by O(dx/L) in L1 (relative). Measured errors sit
+//   below a quarter of this bound at the resolutions run (see the printed table).
+// - Form discrimination: at the finest resolution run, the error against form C must be smaller
+//   than the deviation of form A and of form B from form C (the model must tell them apart).
+// - Convergence ([full], three resolutions): observed order between successive resolutions
+//   ≥ kMinOrder = 0.5 (first-order upwind, reduced near the free surface and by the pressure
+//   noise; a non-converging scheme gives ≈ 0).
+// - Sediment volume: |Σ V_s / Σ V_s(0) − 1| ≤ kVolumeTol = 1e-12 (double; antisymmetric fluxes
+//   conserve it to round-off: ~1e-16 per step over ~10⁴ steps).
+#include "catch_compat.hpp"
+#include "settling_characteristics.hpp"
+
+#include <twophase_sph/scenes/sediment_scenes.hpp>
+#include <twophase_sph/two_phase_simulation.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace tps = twophase_sph;
+namespace f = twophase_sph::fields;
+using tps::testing::settling_form;
+
+namespace {
+constexpr double kVolumeTol = 1e-12, kMinOrder = 0.5, kAlpha0 = 0.2, kOmega = 0.1, kL = 0.4;
+
+struct settling_result {
+  double dx;
+  std::vector<double> l1_c, l1_a, l1_b;  // per output time
+  double volume_drift = 0, alpha_min = 1, alpha_max = 0;
+};
+
+/// Relative L1 distance of the particles' α_s from the exact solution of `form` at τ.
+template <class Host>
+double l1_error(const Host& h, settling_form form, double tau, double width) {
+  double err = 0;
+  for (int i = 0; i < h.size(); ++i) {
+    if (h.template component<f::kind>()[i] != std::uint8_t(f::particle_kind::fluid)) continue;
+    const double z = h.template component<f::position>(1)[i];
+    const double vol = h.template component<f::mass>()[i] / h.template component<f::density>()[i];
+    const double exact = tps::testing::settling_fraction(form, z / kL, tau, kAlpha0);
+    err += vol * std::abs(h.template component<f::sediment_fraction>()[i] - exact);
+  }
+  return err / (width * kAlpha0 * kL / 2);
+}
+
+settling_result settle(double dx, const std::vector<double>& taus) {
+  using sim_t = tps::simulation<2, double, tps::two_phase<>, tps::memory::device>;
+  tps::scenes::settling_column_geometry g;
+  g.alpha0 = kAlpha0, g.dx = dx;
+  typename sim_t::parameters p;
+  p.eos.c0 = 15;
+  p.rho_s = 2650;
+  p.drag.omega_s = kOmega;
+  p.viscosity.alpha = 0.05;
+  p.held_axes = 1;
+  sim_t sim(tps::scenes::settling_column_2d<double>(g), p);
+  const double width = g.width_cells * dx, v0 = sim.observe().sediment_volume;
+  settling_result r{dx, {}, {}, {}};
+  for (double tau : taus) {
+    sim.run_until(tau * kL / kOmega, [&](const sim_t& s) {
+      const auto o = s.observe();
+      r.volume_drift = std::max(r.volume_drift, std::abs(o.sediment_volume / v0 - 1));
+      r.alpha_min = std::min(r.alpha_min, o.alpha_min);
+      r.alpha_max = std::max(r.alpha_max, o.alpha_max);
+    });
+    const auto h = sim.host_copy();
+    const double tau_now = sim.time() * kOmega / kL;
+    r.l1_c.push_back(l1_error(h, settling_form::C, tau_now, width));
+    r.l1_a.push_back(l1_error(h, settling_form::A, tau_now, width));
+    r.l1_b.push_back(l1_error(h, settling_form::B, tau_now, width));
+    std::printf("settling dx=%.4f tau=%.3f  L1 vs C %.4f | vs A %.4f | vs B %.4f  (drift %.1e)\n", dx, tau_now,
+                r.l1_c.back(), r.l1_a.back(), r.l1_b.back(), r.volume_drift);
+  }
+  return r;
+}
+
+void check_common(const settling_result& r) {
+  CHECK(r.volume_drift <= kVolumeTol);
+  CHECK(r.alpha_min >= 0.0);
+  CHECK(r.alpha_max < 0.58);
+  const double tol = 4 * 1.5 * r.dx / kL;
+  for (double e : r.l1_c) CHECK(e <= tol);
+}
+
+/// The deviation of form `other` from form C at τ (relative L1 of the exact profiles).
+double form_gap(settling_form other, double tau) {
+  double s = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double z = (i + 0.5) / n * 1.25;
+    s += std::abs(tps::testing::settling_fraction(other, z, tau, kAlpha0) -
+                  tps::testing::settling_fraction(settling_form::C, z, tau, kAlpha0));
+  }
+  return s * 1.25 / n / (kAlpha0 / 2);
+}
+}  // namespace
+
+TEST_CASE("settling column follows the Kynch form C, two resolutions", "[validation][two_phase][settling]") {
+  const std::vector<double> taus = {0.1, 0.2};
+  const auto coarse = settle(0.01, taus), fine = settle(0.005, taus);
+  check_common(coarse);
+  check_common(fine);
+  for (std::size_t k = 0; k < taus.size(); ++k) {
+    CHECK(fine.l1_c[k] < coarse.l1_c[k]);  // converging
+    INFO("tau " << taus[k] << ": gap A-C " << form_gap(settling_form::A, taus[k]) << ", B-C "
+                << form_gap(settling_form::B, taus[k]));
+    CHECK(fine.l1_c[k] < fine.l1_a[k]);
+    CHECK(fine.l1_c[k] < fine.l1_b[k]);
+  }
+  std::printf("exact-form gaps at tau 0.2: A-C %.4f, B-C %.4f\n", form_gap(settling_form::A, 0.2),
+              form_gap(settling_form::B, 0.2));
+}
+
+TEST_CASE("settling column: convergence over three resolutions", "[validation][two_phase][settling][full]") {
+  const std::vector<double> taus = {0.1, 0.2};
+  std::vector<settling_result> runs;
+  for (double dx : {0.01, 0.005, 0.0025}) runs.push_back(settle(dx, taus));
+  for (const auto& r : runs) check_common(r);
+  for (std::size_t k = 0; k < taus.size(); ++k)
+    for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
+      const double order = std::log(runs[i].l1_c[k] / runs[i + 1].l1_c[k]) / std::log(runs[i].dx / runs[i + 1].dx);
+      std::printf("settling tau=%.2f dx %.4f -> %.4f: observed order %.2f\n", taus[k], runs[i].dx, runs[i + 1].dx, order);
+      CHECK(order >= kMinOrder);
+    }
+}
