@@ -53,3 +53,13 @@ if(TWOPHASE_SPH_ENABLE_TESTS AND TARGET twophase_sph_hdf5)
                          LABELS "example;hdf5" PASS_REGULAR_EXPRESSION "check_snapshots: ok")
   endif()
 endif()
+
+twophase_sph_add_example(04_sand_dump_2d sand_dump_2d)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME example_sand_dump_2d
+           COMMAND sand_dump_2d --dx 0.01 --t-end 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_sand_dump_2d)
+  set_tests_properties(example_sand_dump_2d PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  add_test(NAME example_sand_dump_2d_rejects_bad_input COMMAND sand_dump_2d --alpha0 0.9)
+  set_tests_properties(example_sand_dump_2d_rejects_bad_input PROPERTIES
+                       LABELS "example" PASS_REGULAR_EXPRESSION "--alpha0 must be in")
+endif()

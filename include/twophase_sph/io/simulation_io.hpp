@@ -3,7 +3,8 @@
 ///        Host only; needs HDF5 (link `twophase_sph_hdf5`): without it this header declares nothing.
 ///
 /// - `write_snapshot(series, sim)`: position, velocity, pressure, density, kind, id (and any
-///   stored SPS stress is left out: snapshots hold what a user plots).
+///   stored SPS stress is left out: snapshots hold what a user plots); two-phase simulations add
+///   sediment fraction and velocity, water partial and intrinsic density, sediment pressure.
 /// - `save_checkpoint(path, sim, configuration)` stores every field bit for bit with time, step
 ///   and the last Δt; `load_checkpoint<Sim>(path, configuration)` returns them for the restart
 ///   constructor of the simulation, and refuses a checkpoint written for another configuration.
@@ -50,10 +51,32 @@ std::filesystem::path write_snapshot(snapshot_series& series, const Sim& sim) {
   const auto p = scalar(fields::pressure{}), rho = scalar(fields::density{});
   const auto kind = scalar(fields::kind{});
   const auto id = scalar(fields::id{});
-  return series.write(double(sim.time()), sim.step_count(), n, Dim, std::span<const Real>(x),
-                      {snapshot_field::vector("velocity", u, Dim), snapshot_field::scalar("pressure", p),
-                       snapshot_field::scalar("density", rho), snapshot_field::scalar("kind", kind),
-                       snapshot_field::scalar("id", id)});
+  using fields_t = typename Sim::field_types;
+  if constexpr (has_field_v<fields::sediment_fraction, fields_t>) {
+    // two-phase: α_s, u_s, the intrinsic water density ρ_f = α_fρ_f/(1 − α_s), and p_s if stored
+    const auto alpha = scalar(fields::sediment_fraction{}), us = interleave(fields::sediment_velocity{});
+    std::vector<Real> rho_f(n);
+    for (std::size_t i = 0; i < n; ++i) rho_f[i] = rho[i] / (Real(1) - alpha[i]);
+    std::vector<snapshot_field> out = {snapshot_field::vector("velocity", u, Dim),
+                                       snapshot_field::vector("sediment_velocity", us, Dim),
+                                       snapshot_field::scalar("sediment_fraction", alpha),
+                                       snapshot_field::scalar("pressure", p),
+                                       snapshot_field::scalar("water_partial_density", rho),
+                                       snapshot_field::scalar("water_density", rho_f),
+                                       snapshot_field::scalar("kind", kind),
+                                       snapshot_field::scalar("id", id)};
+    std::vector<Real> ps;
+    if constexpr (has_field_v<fields::sediment_pressure, fields_t>) {
+      ps = scalar(fields::sediment_pressure{});
+      out.push_back(snapshot_field::scalar("sediment_pressure", ps));
+    }
+    return series.write(double(sim.time()), sim.step_count(), n, Dim, std::span<const Real>(x), out);
+  } else {
+    return series.write(double(sim.time()), sim.step_count(), n, Dim, std::span<const Real>(x),
+                        {snapshot_field::vector("velocity", u, Dim), snapshot_field::scalar("pressure", p),
+                         snapshot_field::scalar("density", rho), snapshot_field::scalar("kind", kind),
+                         snapshot_field::scalar("id", id)});
+  }
 }
 
 namespace detail {

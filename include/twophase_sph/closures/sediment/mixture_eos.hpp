@@ -48,15 +48,19 @@ struct mixture_tait {
   /// The water partial density α_fρ_f for which pressure(α_fρ_f, α_s) = p (host; Newton on the
   /// intrinsic water density, for p > −ρ_f0 c0²/ξ). Used to set up hydrostatic initial states.
   double water_partial_density(double p, double alpha_s) const {
+    const double rho0 = prm.rho_f0, bb = double(prm.rho_f0) * prm.c0 * prm.c0 / prm.xi, xi = prm.xi;
     const double af = 1.0 - alpha_s;
-    double rho_f = prm.rho_f0;  // intrinsic water density
+    auto eos = [&](double q) {  // the pressure formula above, in double
+      const double rs = q + alpha_s * rho0;
+      return bb * (rs / q) * (std::pow(rs / rho0, xi) - 1.0);
+    };
+    double rho_f = rho0;  // intrinsic water density
     for (int it = 0; it < 100; ++it) {
-      const double q = af * rho_f, f = double(pressure(Real(q), Real(alpha_s))) - p;
-      const double dq = 1e-7 * q;
-      const double dfdq = (double(pressure(Real(q + dq), Real(alpha_s))) - double(pressure(Real(q - dq), Real(alpha_s)))) / (2 * dq);
-      const double step = f / (dfdq * af);
+      const double q = af * rho_f, dq = 1e-6 * q;
+      const double dfdq = (eos(q + dq) - eos(q - dq)) / (2 * dq);
+      const double step = (eos(q) - p) / (dfdq * af);
       rho_f -= step;
-      if (std::abs(step) < 1e-12 * prm.rho_f0) break;
+      if (std::abs(step) < 1e-12 * rho0) break;
     }
     return af * rho_f;
   }
