@@ -12,6 +12,8 @@
 #include <twophase_sph/physics/single_phase.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
+#include <twophase_sph/scenes/sediment_scenes.hpp>
+#include <twophase_sph/two_phase_simulation.hpp>
 
 #include <thrust/for_each.h>
 #include <thrust/iterator/counting_iterator.h>
@@ -35,6 +37,14 @@ using physics_sps = tps::single_phase<tps::turbulence<c::smagorinsky_sps>>;
 using physics_laminar = tps::single_phase<tps::viscosity<c::laminar_morris>>;
 using physics_no_diffusion = tps::single_phase<tps::density_diffusion<c::no_density_diffusion>>;
 using physics_shepard = tps::single_phase<tps::density_filter<tps::filters::shepard>>;
+// Two-phase variants: the same scene carrying sediment (--sediment α_s in the water, default 0:
+// a water-only scene run by the two-phase model), each closure switched on or off at compile time.
+using physics_two_phase = tps::two_phase<>;  // hindered drag, mixture Shepard every 10 steps
+using physics_two_phase_no_filter = tps::two_phase<tps::density_filter<tps::filters::none>>;
+using physics_two_phase_contact = tps::two_phase<tps::sediment_pressure<c::contact_pressure>>;
+using physics_two_phase_sps = tps::two_phase<tps::turbulence<c::damped_smagorinsky>>;
+using physics_two_phase_full = tps::two_phase<tps::sediment_pressure<c::contact_and_collision_pressure>,
+                                              tps::turbulence<c::damped_smagorinsky>>;
 
 namespace {
 struct count_pairs {
@@ -63,7 +73,7 @@ std::vector<double> parse(const std::string& s) {
 
 template <class physics>
 void run_variant(const std::string& variant, const std::string& which, const std::vector<double>& dxs,
-                 const std::vector<double>& ratios, int warmup, int steps, std::ostream& csv) {
+                 const std::vector<double>& ratios, int warmup, int steps, std::ostream& csv, double sediment) {
   using sim_t = tps::simulation<3, Real, physics>;
   for (double dx : dxs)
     for (double r : ratios) {
@@ -71,8 +81,10 @@ void run_variant(const std::string& variant, const std::string& which, const std
         throw std::invalid_argument("--case must be spheric_test2 or dualsphysics");
       const bool dsph = which == "dualsphysics";
       // DualSPHysics' case: c0 = 20 sqrt(g 0.3), one wall layer (PERFORMANCE.md)
-      const auto scene = dsph ? tps::scenes::dualsphysics_dam_break<Real>(Real(dx))
-                              : tps::scenes::spheric_test2<Real>(Real(dx));
+      auto scene = dsph ? tps::scenes::dualsphysics_dam_break<Real>(Real(dx)) : tps::scenes::spheric_test2<Real>(Real(dx));
+      if constexpr (physics::is_two_phase) {
+        if (sediment > 0) tps::scenes::set_sediment<3, Real>(scene, [=](const tps::vec<3, Real>&) { return sediment; }, 1000, 2650);
+      }
       typename sim_t::parameters p;
       p.h_over_dx = Real(r);
       p.eos.c0 = Real(dsph ? 20 * std::sqrt(9.81 * 0.3) : 10 * std::sqrt(9.81 * 0.55 * 2));
@@ -103,7 +115,7 @@ void run_variant(const std::string& variant, const std::string& which, const std
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       const double ps = double(n) * steps / wall;
       const double evals = 2.0 * steps / wall;
-      csv << which << ',' << variant << ',' << n << ',' << dx << ',' << r << ',' << tps::device_system_name() << ",\""
+      csv << which << ',' << variant << ',' << sediment << ',' << n << ',' << dx << ',' << r << ',' << tps::device_system_name() << ",\""
           << tps::device_name() << "\",float,wendland_c2," << steps << ',' << sim.time() - t0 << ',' << wall << ','
           << ps << ',' << real_pairs * evals << ',' << checked_pairs * evals << ',' << real_pairs / n << ','
           << double(sim.memory_bytes()) / n << ',' << ph.neighbours / steps << ',' << ph.rates / steps << ','
@@ -121,6 +133,7 @@ int main(int argc, char** argv) try {
   std::vector<double> dxs = {0.02, 0.015}, ratios = {1.3, 2.0};
   int warmup = 10, steps = 50;
   std::string out = "dam_break_3d_benchmark.csv", which = "spheric_test2", variant = "base";
+  double sediment = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--dx") dxs = parse(v);
@@ -130,21 +143,29 @@ int main(int argc, char** argv) try {
     else if (k == "--out") out = v;
     else if (k == "--case") which = v;
     else if (k == "--physics") variant = v;
-    else throw std::invalid_argument("unknown argument " + k + " (--dx a,b --h-over-dx 1.3,2.0 --steps N --warmup N --case spheric_test2|dualsphysics --physics base|sps|laminar|no_diffusion|shepard --out F)");
+    else if (k == "--sediment") sediment = std::stod(v);
+    else throw std::invalid_argument("unknown argument " + k + " (--dx a,b --h-over-dx 1.3,2.0 --steps N --warmup N --case spheric_test2|dualsphysics --physics base|sps|laminar|no_diffusion|shepard|two_phase|two_phase_no_filter|two_phase_contact|two_phase_sps|two_phase_full --sediment A --out F)");
+  if (!(sediment >= 0 && sediment < 0.6)) throw std::invalid_argument("--sediment must be in [0, 0.6)");
   }
   std::ofstream csv(out);
   if (!csv) throw std::runtime_error("cannot write " + out);
-  csv << "case,physics,N,dx,h_over_dx,backend,card,precision,kernel,steps,sim_time_s,wall_s,particle_steps_per_s,"
+  csv << "case,physics,sediment,N,dx,h_over_dx,backend,card,precision,kernel,steps,sim_time_s,wall_s,particle_steps_per_s,"
          "real_interactions_per_s,checked_interactions_per_s,neighbours_per_particle,bytes_per_particle,"
          "t_neighbours,t_rates,t_dt,t_integrate,t_filter,t_health\n";
   std::cout << "dam_break_3d_benchmark (SPHERIC test 2) on " << tps::device_name() << " (" << tps::device_system_name()
             << ")\n";
-  if (variant == "base") run_variant<physics_base>(variant, which, dxs, ratios, warmup, steps, csv);
-  else if (variant == "sps") run_variant<physics_sps>(variant, which, dxs, ratios, warmup, steps, csv);
-  else if (variant == "laminar") run_variant<physics_laminar>(variant, which, dxs, ratios, warmup, steps, csv);
-  else if (variant == "no_diffusion") run_variant<physics_no_diffusion>(variant, which, dxs, ratios, warmup, steps, csv);
-  else if (variant == "shepard") run_variant<physics_shepard>(variant, which, dxs, ratios, warmup, steps, csv);
-  else throw std::invalid_argument("--physics must be base, sps, laminar, no_diffusion or shepard");
+  auto go = [&](auto tag) { run_variant<decltype(tag)>(variant, which, dxs, ratios, warmup, steps, csv, sediment); };
+  if (variant == "base") go(physics_base{});
+  else if (variant == "sps") go(physics_sps{});
+  else if (variant == "laminar") go(physics_laminar{});
+  else if (variant == "no_diffusion") go(physics_no_diffusion{});
+  else if (variant == "shepard") go(physics_shepard{});
+  else if (variant == "two_phase") go(physics_two_phase{});
+  else if (variant == "two_phase_no_filter") go(physics_two_phase_no_filter{});
+  else if (variant == "two_phase_contact") go(physics_two_phase_contact{});
+  else if (variant == "two_phase_sps") go(physics_two_phase_sps{});
+  else if (variant == "two_phase_full") go(physics_two_phase_full{});
+  else throw std::invalid_argument("--physics must be base, sps, laminar, no_diffusion, shepard, two_phase, two_phase_no_filter, two_phase_contact, two_phase_sps or two_phase_full");
   std::cout << "wrote " << out << "\n";
   return 0;
 } catch (const std::exception& e) {
