@@ -29,12 +29,12 @@ else
   echo "== built in $(( $(date +%s) - start )) s"
   b=build/gpu/benchmarks/dam_break_3d_benchmark
   run() { timeout $(( $(left) - 5 )) $b --steps 30 --warmup 5 "$@" 2>&1 | grep -v "^wrote" ; }
-  run --physics base --dx 0.01,0.006 --h-over-dx 1.3,2.0 --out "$out/tp_base.csv"
-  run --physics two_phase --dx 0.01,0.006 --h-over-dx 1.3,2.0 --out "$out/tp_two_phase_water.csv"
+  run --physics base --dx 0.01,0.006 --h-over-dx 1.3,2.0 --out "/tmp/tp_base.csv"
+  run --physics two_phase --dx 0.01,0.006 --h-over-dx 1.3,2.0 --out "/tmp/tp_two_phase_water.csv"
   for ph in two_phase two_phase_no_filter two_phase_contact two_phase_sps two_phase_full; do
-    run --physics $ph --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out "$out/tp_${ph}_sed.csv"
+    run --physics $ph --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out "/tmp/tp_${ph}_sed.csv"
   done
-  run --physics two_phase --sediment 0.1 --dx 0.004 --h-over-dx 1.3 --out "$out/tp_two_phase_large.csv"
+  run --physics two_phase --sediment 0.1 --dx 0.004 --h-over-dx 1.3 --out "/tmp/tp_two_phase_large.csv"
   echo "== bench done at $(( $(date +%s) - start )) s"
-  cat "$out"/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"
+  cat /tmp/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"
 fi
