@@ -86,6 +86,7 @@ struct two_phase_rates {
     const Real p_a = load<fields::pressure>(v, a);
     const bool fluid_a = load<fields::kind>(v, a) == fluid;
     const Real c_a = eos.sound_speed(q_a, alpha_a);
+    const Real rho_f_a = q_a / (Real(1) - alpha_a);
     const Real la = std::log(alpha_a > k.alpha_floor ? alpha_a : k.alpha_floor);
     const Real h = kernel.h();
     const Real* q = v.template data<fields::density>();
@@ -122,7 +123,12 @@ struct two_phase_rates {
         }
       }
       const Real c_ab = Real(0.5) * (c_a + eos.sound_speed(q_b, alpha[b]));
-      visc += viscosity.acceleration(closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, q_a, q_b, m[b], c_ab, h});
+      // water viscosity with the intrinsic water densities ρ_f = α_fρ_f/(1 − α_s) and "masses" ρ_f V:
+      // for uniform α_s this is the talk's (1/(α_fρ_f)) ∇·(α_fρ_f ν ∇u_f) = ν ∇²u_f, and a wall
+      // (α_s = 0) pairs with a fluid particle as in the single-phase solver
+      const Real rho_f_b = q_b / (Real(1) - alpha[b]);
+      visc += viscosity.acceleration(
+          closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, rho_f_a, rho_f_b, rho_f_b * vol_b, c_ab, h});
       if constexpr (Turbulence::enabled) {
         for (int i = 0; i < Dim; ++i)
           for (int j = 0; j < Dim; ++j) {
