@@ -5,7 +5,9 @@
 ///   ν_s = η p_s / (ρ_s |S_s|)
 ///
 /// Decisions (MODEL.md "regularisation"): the denominators are floored, (α^* − α_s) at
-/// `contact_floor` (OpenFOAM's alphaDeltaMin 0.05) and (α_s0 − α_s) at `collision_floor`;
+/// `contact_floor` = 0.005 and (α_s0 − α_s) at `collision_floor`; (OpenFOAM's alphaDeltaMin
+/// 0.05 would equal α^* − α_* = 0.05 of these values and cap p_s at 20 Pa, too little to carry
+/// a bed: a 5 cm sand bed needs ≈ 450 Pa, reached at α_s ≈ 0.56 with the floor 0.005);
 /// |S_s| is floored at `strain_floor` = 1e-4 1/s and ν_s capped at `nu_max` = 0.1 m²/s
 /// (SedFoam's D_small and nuMax, CLOSURE_SOURCES.md §2.6). Parameter sources: Fr, r, s, α_*, α^*
 /// from SedFoam's sheet-flow tutorial [verified]; η = sin 30° (GPUSPH's Spinewine case
@@ -30,7 +32,7 @@ struct sediment_pressure_params {
   Real s = Real(5);
   Real alpha_low = Real(0.53);   ///< α_*: onset of enduring contact
   Real alpha_max = Real(0.58);   ///< α^*: maximum packing
-  Real contact_floor = Real(0.05);
+  Real contact_floor = Real(0.005);  ///< floor of α^* − α_s (see the file comment)
   Real b = Real(1);              ///< placeholder (see file comment)
   Real a = Real(0.1);            ///< placeholder
   Real alpha_s0 = Real(0.6);     ///< placeholder
