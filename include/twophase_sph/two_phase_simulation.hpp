@@ -39,7 +39,11 @@ struct two_phase_parameters {
   Real h_over_dx = Real(1.3);  ///< smoothing length over lattice spacing [1.3, GPUSPH]
   typename closures::mixture_tait<Real>::params eos{};
   typename Physics::template viscosity<Dim, Real>::params viscosity{};
+  /// δ-SPH parameters (the term acts on the intrinsic water density ρ_f = α_fρ_f/(1 − α_s)).
+  typename Physics::template density_diffusion<Dim, Real>::params diffusion{};
   typename Physics::template drag<Real>::params drag{};
+  /// Sediment flux parameters (the hindrance exponent is copied from the drag).
+  typename Physics::template sediment_flux<Dim, Real>::params sediment_flux{};
   typename Physics::template sediment_pressure<Real>::params sediment_pressure{};
   /// Turbulence parameters (the filter width Δ is set to the scene's dx).
   typename Physics::template turbulence<Dim, Real>::params turbulence{};
@@ -111,7 +115,9 @@ class simulation<Dim, Real, Physics, Space, true> {
   using host_set = particle_set<Dim, Real, field_types, memory::host>;
   using kernel_type = typename Physics::template kernel<Dim, Real>;
   using viscosity_type = typename Physics::template viscosity<Dim, Real>;
+  using diffusion_type = typename Physics::template density_diffusion<Dim, Real>;
   using drag_type = typename Physics::template drag<Real>;
+  using flux_type = typename Physics::template sediment_flux<Dim, Real>;
   using pressure_type = typename Physics::template sediment_pressure<Real>;
   using turbulence_type = typename Physics::template turbulence<Dim, Real>;
   using parameters = two_phase_parameters<Dim, Real, Physics>;
@@ -253,6 +259,7 @@ class simulation<Dim, Real, Physics, Space, true> {
     q.drag.rho_s = p.rho_s;
     q.drag.rho_f = p.eos.rho_f0;
     q.drag.g = std::sqrt(norm2<Dim, Real>(s.gravity));
+    q.sediment_flux.n = p.drag.n;
     if constexpr (requires { q.sediment_pressure.rho_s; }) q.sediment_pressure.rho_s = p.rho_s;
     if constexpr (requires { q.turbulence.delta; }) q.turbulence.delta = s.dx;
     drag_type{q.drag}.validate();
@@ -300,9 +307,10 @@ class simulation<Dim, Real, Physics, Space, true> {
       for_each_particle(operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type>{
           v, cells_.view(particles_), kernel_, pressure_type{prm_.sediment_pressure}, turb, prm_.rho_s});
     }
-    for_each_particle(operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, drag_type,
-                                                 turbulence_type, has_stress_pass>{
-        v, cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity}, drag_type{prm_.drag}, turb, eos_,
+    for_each_particle(operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
+                                                 flux_type, drag_type, turbulence_type, has_stress_pass>{
+        v, cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity}, diffusion_type{prm_.diffusion},
+        flux_type{prm_.sediment_flux}, drag_type{prm_.drag}, turb, eos_,
         operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
     check_device("two_phase_rates");
     mark(phase_.rates);

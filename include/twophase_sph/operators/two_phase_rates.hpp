@@ -3,8 +3,9 @@
 ///        m_f,b/(α_fρ_f)_b, ∇_aW_ab = ∇ of W(|x_a − x_b|) at x_a, which points from a towards b):
 ///
 ///   d(α_fρ_f)_a/dt = (α_fρ_f)_a Σ_b V_b (u_f,a − u_f,b)·∇_aW_ab                 (all b; walls too)
-///   dV_s,a/dt      = −2 V_a Σ_b V_b { α_s,a max[w_a·∇_aW_ab, 0] + α_s,b min[w_b·∇_aW_ab, 0] }
-///                    (w = u_s − u_f; fluid b only: no sediment crosses a wall)
+///   dV_s,a/dt      = −V_a Σ_b V_b Φ_ab   (w = u_s − u_f; fluid b only: no sediment crosses a wall;
+///                    Φ the pair flux of closures/sediment/sediment_flux.hpp: the talk's upwind
+///                    2 {α_s,a max[w_a·∇_aW_ab, 0] + α_s,b min[w_b·∇_aW_ab, 0]} or Rusanov's)
 ///   A_f = −(1/ρ_f0) Σ_b V_b (p_a + p_b)∇_aW_ab + viscosity + (1/(α_fρ_f)_a) Σ_b V_b (T_f,a + T_f,b)·∇_aW_ab
 ///         + g + (γ α_s/(α_fρ_f))_a ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
 ///   A_s = −(1/ρ_s) Σ_b V_b (p_a + p_b)∇_aW_ab + Σ_b V_b [τ_s,a + τ_s,b][1 + ½ ln(α_s,b/α_s,a)]·∇_aW_ab
@@ -15,9 +16,11 @@
 /// Decisions (documented against the talk, MODEL.md):
 /// - Sign convention: with ∇_aW_ab pointing from a to b, Σ_b V_b (f_b − f_a)∇_aW_ab ≈ ∇f, so the
 ///   continuity sum carries a + sign (the talk's − belongs to the opposite convention).
-/// - Factor 2 in both upwind sums: an upwind sum uses only the upstream half of the kernel
+/// - Factor 2 in the upwind sums: an upwind sum uses only the upstream half of the kernel
 ///   support, and for a smooth field it approximates ½ ∇·(α_s w) (resp. ½ (w·∇)u_s); the factor 2
-///   makes it consistent (checked by a unit test on a lattice, tests/unit/operators).
+///   makes it consistent (checked by a unit test on a lattice, tests/unit/operators). The
+///   momentum flux is upwinded along the slip (momentum travels with the sediment); the volume
+///   flux is a policy (sediment_flux.hpp: concentration waves may run against the slip).
 /// - The sediment volume V_s = α_s V is integrated instead of α_s: its rate is V_a times the
 ///   talk's dα_s/dt plus α_s dV_a/dt, the same semi-discrete equations, and because the flux sum
 ///   is pairwise antisymmetric Σ V_s is conserved to round-off. α_s = V_s (α_fρ_f)/m_f.
@@ -32,7 +35,9 @@
 ///   which holds a packed bed up against the wall; walls take no part in sediment fluxes.
 #pragma once
 
+#include "twophase_sph/closures/density_diffusion.hpp"
 #include "twophase_sph/closures/sediment/mixture_eos.hpp"
+#include "twophase_sph/closures/sediment/sediment_flux.hpp"
 #include "twophase_sph/closures/turbulence.hpp"
 #include "twophase_sph/closures/viscosity.hpp"
 #include "twophase_sph/core/fields.hpp"
@@ -62,13 +67,15 @@ struct two_phase_constants {
   Real alpha_floor;        ///< floor of α_s inside logarithms
 };
 
-template <int Dim, class Real, class View, class Kernel, class Viscosity, class Drag, class Turbulence,
-          bool HasStress>
+template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Flux, class Drag,
+          class Turbulence, bool HasStress>
 struct two_phase_rates {
   View v;
   neighbours::cell_list_view<Dim, Real> cells;
   Kernel kernel;
   Viscosity viscosity;
+  Diffusion diffusion;
+  Flux sediment_flux;
   Drag drag;
   Turbulence turbulence;
   closures::mixture_tait<Real> eos;
@@ -99,7 +106,7 @@ struct two_phase_rates {
     if constexpr (HasStress) {
       for (int c = 0; c < n_tau; ++c) tau_a[c] = v.template data<fields::sediment_stress>(c)[a];
     }
-    Real div = Real(0), flux = Real(0);
+    Real div = Real(0), flux = Real(0), drho_f = Real(0);
     vec<Dim, Real> grad_p = vec<Dim, Real>::Zero(), visc = vec<Dim, Real>::Zero(), stress_f = vec<Dim, Real>::Zero(),
                    stress_s = vec<Dim, Real>::Zero(), grad_ln = vec<Dim, Real>::Zero(),
                    momentum = vec<Dim, Real>::Zero();
@@ -114,6 +121,12 @@ struct two_phase_rates {
       if (!fluid_a) return;
       grad_p += grad_w * (vol_b * (p_a + p[b]));
       const bool fluid_b = kind[b] == fluid;
+      const Real rho_f_b = q_b / (Real(1) - alpha[b]);
+      if constexpr (Diffusion::enabled) {  // δ-SPH on the intrinsic water density (fluid pairs)
+        if (fluid_b)
+          drho_f += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_f_a, rho_f_b, rho_f_b * vol_b}, h,
+                                   eos.prm.c0, k.gravity, eos.b);
+      }
       vec<Dim, Real> u_visc = uf_ab;
       if constexpr (Viscosity::no_slip_walls) {
         if (!fluid_b) {
@@ -126,7 +139,6 @@ struct two_phase_rates {
       // water viscosity with the intrinsic water densities ρ_f = α_fρ_f/(1 − α_s) and "masses" ρ_f V:
       // for uniform α_s this is the talk's (1/(α_fρ_f)) ∇·(α_fρ_f ν ∇u_f) = ν ∇²u_f, and a wall
       // (α_s = 0) pairs with a fluid particle as in the single-phase solver
-      const Real rho_f_b = q_b / (Real(1) - alpha[b]);
       visc += viscosity.acceleration(
           closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, rho_f_a, rho_f_b, rho_f_b * vol_b, c_ab, h});
       if constexpr (Turbulence::enabled) {
@@ -146,7 +158,8 @@ struct two_phase_rates {
       const Real alpha_b = alpha[b];
       const vec<Dim, Real> w_b = load<fields::sediment_velocity>(v, b) - load<fields::velocity>(v, b);
       const Real wa_g = dot<Dim, Real>(w_a, grad_w), wb_g = dot<Dim, Real>(w_b, grad_w);
-      flux += vol_b * (alpha_a * (wa_g > Real(0) ? wa_g : Real(0)) + alpha_b * (wb_g < Real(0) ? wb_g : Real(0)));
+flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
+                                alpha_a, alpha_b, wa_g, wb_g, norm2<Dim, Real>(w_a), norm2<Dim, Real>(w_b), -f * r});
       if (wb_g < Real(0)) momentum += (us_a - load<fields::sediment_velocity>(v, b)) * (vol_b * wb_g);
       if constexpr (HasStress || Turbulence::enabled) {
         const Real ln_ratio = std::log(alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor) - la;
@@ -161,7 +174,8 @@ struct two_phase_rates {
         if constexpr (Turbulence::enabled) grad_ln += grad_w * (vol_b * ln_ratio);
       }
     });
-    ref<fields::density_rate>(v, a) = q_a * div;
+    // continuity, plus the δ-term on ρ_f at fixed α_s: d(α_fρ_f) = (1 − α_s) dρ_f (V_s untouched)
+    ref<fields::density_rate>(v, a) = q_a * div + (Real(1) - alpha_a) * drho_f;
     if (!fluid_a) {
       ref<fields::sediment_volume_rate>(v, a) = Real(0);
       store<fields::acceleration>(v, a, vec<Dim, Real>::Zero());
@@ -169,7 +183,7 @@ struct two_phase_rates {
       return;
     }
     const Real vol_a = m[a] / q_a;
-    ref<fields::sediment_volume_rate>(v, a) = Real(-2) * vol_a * flux;
+    ref<fields::sediment_volume_rate>(v, a) = -vol_a * flux;
     vec<Dim, Real> acc_f = k.gravity - grad_p / eos.prm.rho_f0 + visc + stress_f / q_a;
     vec<Dim, Real> acc_s = k.gravity - grad_p / k.rho_s + stress_s + momentum * Real(2);
     if constexpr (Turbulence::enabled) {

@@ -7,7 +7,9 @@
 /// | tps::kernel<K> | kernels::wendland_c2, wendland_c4, cubic_spline, quintic_spline | wendland_c2 |
 /// | tps::cell_order<O> | neighbours::linear_order, morton_order | linear_order |
 /// | tps::viscosity<V> (water) | closures::artificial_monaghan, laminar_morris | artificial_monaghan |
+/// | tps::density_diffusion<D> (on ρ_f) | closures::no_density_diffusion, delta_sph_molteni, delta_sph_fourtakas | no_density_diffusion |
 /// | tps::drag<D> | closures::hindered_settling_drag | hindered_settling_drag |
+/// | tps::sediment_flux<F> | closures::rusanov_flux, slip_upwind_flux (the talk's) | rusanov_flux |
 /// | tps::sediment_pressure<P> | closures::no_sediment_pressure, contact_pressure, contact_and_collision_pressure | no_sediment_pressure |
 /// | tps::turbulence<T> | closures::no_turbulence, damped_smagorinsky | no_turbulence |
 /// | tps::density_filter<F> | filters::none, filters::shepard (the mixture Shepard filter) | filters::shepard (every 10 steps: see operators/two_phase_rates.hpp, "Stability") |
@@ -22,6 +24,7 @@
 #include "twophase_sph/closures/sediment/hindered_settling.hpp"
 #include "twophase_sph/closures/sediment/mixture_eos.hpp"
 #include "twophase_sph/closures/sediment/no_sediment_pressure.hpp"
+#include "twophase_sph/closures/sediment/sediment_flux.hpp"
 #include "twophase_sph/closures/sediment/sediment_pressure.hpp"
 #include "twophase_sph/physics/single_phase.hpp"
 
@@ -30,6 +33,7 @@
 namespace twophase_sph {
 
 struct drag_key {};
+struct sediment_flux_key {};
 struct sediment_pressure_key {};
 
 /// Wraps a policy template P<class Real> as a type (for options on precision only).
@@ -42,6 +46,9 @@ struct real_policy_family {
 /// Selects the interphase drag policy D<Real> (closures/sediment/hindered_settling.hpp).
 template <template <class> class D>
 struct drag : option<drag_key, real_policy_family<D>> {};
+/// Selects the sediment volume flux between particles F<Dim, Real> (closures/sediment/sediment_flux.hpp).
+template <template <int, class> class F>
+struct sediment_flux : option<sediment_flux_key, policy_family<F>> {};
 /// Selects the sediment-pressure policy P<Real> (closures/sediment/).
 template <template <class> class P>
 struct sediment_pressure : option<sediment_pressure_key, real_policy_family<P>> {};
@@ -49,8 +56,8 @@ struct sediment_pressure : option<sediment_pressure_key, real_policy_family<P>> 
 /// The two-phase physics. See the file comment for the options.
 template <class... Options>
 struct two_phase {
-  using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, drag_key, sediment_pressure_key,
-                               turbulence_key, density_filter_key>;
+  using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, density_diffusion_key, drag_key,
+                               sediment_flux_key, sediment_pressure_key, turbulence_key, density_filter_key>;
   static_assert(check_options<accepted, Options...>(), "twophase_sph: invalid two_phase options (see above)");
 
   static constexpr bool is_two_phase = true;
@@ -61,9 +68,15 @@ struct two_phase {
   template <int Dim, class Real>
   using viscosity = typename option_value_t<viscosity_key, policy_family<closures::artificial_monaghan>,
                                             Options...>::template type<Dim, Real>;
+  template <int Dim, class Real>
+  using density_diffusion = typename option_value_t<density_diffusion_key, policy_family<closures::no_density_diffusion>,
+                                                    Options...>::template type<Dim, Real>;
   template <class Real>
   using drag = typename option_value_t<drag_key, real_policy_family<closures::hindered_settling_drag>,
                                        Options...>::template type<Real>;
+  template <int Dim, class Real>
+  using sediment_flux = typename option_value_t<sediment_flux_key, policy_family<closures::rusanov_flux>,
+                                                Options...>::template type<Dim, Real>;
   template <class Real>
   using sediment_pressure = typename option_value_t<sediment_pressure_key,
                                                     real_policy_family<closures::no_sediment_pressure>,

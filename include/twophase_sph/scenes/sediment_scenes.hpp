@@ -6,7 +6,8 @@
 /// - settling_column_2d: the talk's 1-D settling test as a 2-D column periodic in x
 ///   (a cos² bump of α_s between z = 0.1 and 0.5 m, free surface at 0.5 m, wall at z = 0);
 /// - still_water_with_sediment: a tank of still water with α_s uniform or linear in z;
-/// - sand_dump_2d: a tank of water with a block of sediment–water mixture near the surface.
+/// - sand_dump_2d: a tank of water with a block of sediment–water mixture near the surface;
+/// - sedimentation_column_2d: the dense sedimentation experiment of Pham Van Bang et al. (2008).
 #pragma once
 
 #include "twophase_sph/scenes/scene.hpp"
@@ -139,6 +140,42 @@ scene<2, Real> sand_dump_2d(const sand_dump_geometry& d) {
         return (x[0] >= x0 && x[0] < x1 && x[1] >= z0 && x[1] < z1) ? d.alpha0 : 0.0;
       },
       d.rho_f0, d.rho_s);
+  return s;
+}
+
+/// The initial profile of the Pham Van Bang et al. (2008) column as packaged in SedFoam's
+/// 1DSedim tutorial (CLOSURE_SOURCES.md §3g): α_s = 0.25 [1 − tanh((z − 0.054)/w)], w = 0.6 mm,
+/// i.e. 0.5 below 0.049 m, 0.25 at 0.054 m, below 0.02 above 0.055 m.
+inline double pham_van_bang_profile(double z) { return 0.25 * (1 - std::tanh((z - 0.054) / 0.0006)); }
+
+struct sedimentation_column_geometry {
+  double height = 0.06;  ///< column (free surface) height (m)
+  double dx = 5e-4;
+  int width_cells = 10;
+  int wall_layers = 3;
+  double rho_f0 = 950, rho_s = 1050, gravity = 9.81;  ///< the experiment's fluid and particles
+  void validate() const {
+    if (!(dx > 0 && height / dx >= 20)) throw std::invalid_argument("twophase_sph: sedimentation column needs height >= 20 dx");
+    if (width_cells < 8) throw std::invalid_argument("twophase_sph: sedimentation column width_cells must be >= 8");
+  }
+};
+
+/// The Pham Van Bang et al. (2008) sedimentation column as a 2-D column periodic in x, bottom
+/// wall, free surface at `height`, α_s = pham_van_bang_profile(z).
+template <class Real>
+scene<2, Real> sedimentation_column_2d(const sedimentation_column_geometry& c) {
+  c.validate();
+  scene<2, Real> s;
+  s.dx = Real(c.dx);
+  s.gravity = vec<2, Real>(0, Real(-c.gravity));
+  s.surface_level = Real(c.height);
+  const Real w = Real(c.width_cells * c.dx);
+  s.add_box(vec<2, Real>(0, 0), vec<2, Real>(w, Real(c.height)), fields::particle_kind::fluid);
+  s.add_box(vec<2, Real>(0, Real(-c.wall_layers * c.dx)), vec<2, Real>(w, 0), fields::particle_kind::wall);
+  s.box.lo = vec<2, Real>(0, Real(-(c.wall_layers + 1) * c.dx));
+  s.box.hi = vec<2, Real>(w, Real(c.height * 1.5));
+  s.box.periodic[0] = true;
+  set_sediment<2, Real>(s, [](const vec<2, Real>& x) { return pham_van_bang_profile(double(x[1])); }, c.rho_f0, c.rho_s);
   return s;
 }
 

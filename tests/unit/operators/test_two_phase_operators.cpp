@@ -61,16 +61,17 @@ bool interior(double x, double z, double margin) {
 }
 }  // namespace
 
-TEST_CASE("upwind sediment flux reproduces -div(alpha w) for a linear profile", "[operators][two_phase]") {
-  using sim_t = tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>>>;
+template <template <int, class> class Flux>
+void flux_of_linear_profile() {
+  using sim_t = tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>, tps::sediment_flux<Flux>>>;
   const double a0 = 0.1, slope = 1.0, w0 = 0.05;  // α = a0 + slope z; slip (0, −w0)
-  sim_t::parameters p;
+  typename sim_t::parameters p;
   p.rho_s = 2650;
   p.drag.omega_s = 0.02;
   p.fixed_dt = 1e-9;  // one tiny step: the stored rates are those of the state set here
   sim_t sim(block([&](double z) { return a0 + slope * z; }), p);
   auto& ps = sim.particles();
-  thrust::fill(ps.component<f::sediment_velocity>(1).begin(), ps.component<f::sediment_velocity>(1).end(), -w0);
+  thrust::fill(ps.template component<f::sediment_velocity>(1).begin(), ps.template component<f::sediment_velocity>(1).end(), -w0);
   sim.step();
   const auto h = sim.host_copy();
   const double margin = 3 * sim.kernel().support_radius();
@@ -79,35 +80,46 @@ TEST_CASE("upwind sediment flux reproduces -div(alpha w) for a linear profile", 
   CHECK(std::abs(kappa - 1) < 0.05);
   int checked = 0;
   for (int i = 0; i < h.size(); ++i) {
-    const double x = h.component<f::position>(0)[i], z = h.component<f::position>(1)[i];
+    const double x = h.template component<f::position>(0)[i], z = h.template component<f::position>(1)[i];
     if (!interior(x, z, margin)) continue;
-    const double vol = h.component<f::mass>()[i] / h.component<f::density>()[i];
-    const double rate = h.component<f::sediment_volume_rate>()[i] / vol;  // = dα/dt at rest
+    const double vol = h.template component<f::mass>()[i] / h.template component<f::density>()[i];
+    const double rate = h.template component<f::sediment_volume_rate>()[i] / vol;  // = dα/dt at rest
     CHECK(std::abs(rate - expected) <= kLatticeTol * expected);
     ++checked;
   }
   CHECK(checked > 100);
 }
 
-TEST_CASE("sediment volume is exchanged pairwise: the total rate vanishes", "[operators][two_phase]") {
-  using sim_t = tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>>>;
-  sim_t::parameters p;
+TEST_CASE("sediment fluxes reproduce -div(alpha w) for a linear profile", "[operators][two_phase]") {
+  SECTION("Rusanov (default)") { flux_of_linear_profile<tps::closures::rusanov_flux>(); }
+  SECTION("the talk's slip upwind") { flux_of_linear_profile<tps::closures::slip_upwind_flux>(); }
+}
+
+template <template <int, class> class Flux>
+void pairwise_exchange() {
+  using sim_t = tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>, tps::sediment_flux<Flux>>>;
+  typename sim_t::parameters p;
   p.rho_s = 2650;
   p.drag.omega_s = 0.02;
   p.fixed_dt = 1e-9;
   sim_t sim(block([](double z) { return 0.25 + 0.2 * std::sin(40 * z); }), p);
   auto& ps = sim.particles();
-  thrust::fill(ps.component<f::sediment_velocity>(0).begin(), ps.component<f::sediment_velocity>(0).end(), 0.03);
-  thrust::fill(ps.component<f::sediment_velocity>(1).begin(), ps.component<f::sediment_velocity>(1).end(), -0.07);
+  thrust::fill(ps.template component<f::sediment_velocity>(0).begin(), ps.template component<f::sediment_velocity>(0).end(), 0.03);
+  thrust::fill(ps.template component<f::sediment_velocity>(1).begin(), ps.template component<f::sediment_velocity>(1).end(), -0.07);
   sim.step();
   const auto h = sim.host_copy();
   double total = 0, scale = 0;
   for (int i = 0; i < h.size(); ++i) {
-    total += h.component<f::sediment_volume_rate>()[i];
-    scale += std::abs(h.component<f::sediment_volume_rate>()[i]);
+    total += h.template component<f::sediment_volume_rate>()[i];
+    scale += std::abs(h.template component<f::sediment_volume_rate>()[i]);
   }
   CHECK(scale > 0);
   CHECK(std::abs(total) <= kRoundoff * scale);
+}
+
+TEST_CASE("sediment volume is exchanged pairwise: the total rate vanishes", "[operators][two_phase]") {
+  SECTION("Rusanov (default)") { pairwise_exchange<tps::closures::rusanov_flux>(); }
+  SECTION("the talk's slip upwind") { pairwise_exchange<tps::closures::slip_upwind_flux>(); }
 }
 
 TEST_CASE("upwind momentum flux reproduces -(w.grad) u_s for a uniform slip", "[operators][two_phase]") {
