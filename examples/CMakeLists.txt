@@ -63,3 +63,17 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   set_tests_properties(example_sand_dump_2d_rejects_bad_input PROPERTIES
                        LABELS "example" PASS_REGULAR_EXPRESSION "--alpha0 must be in")
 endif()
+
+twophase_sph_add_example(05_settling_column settling_column)
+twophase_sph_add_example(06_sedimentation_column sedimentation_column)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME example_settling_column
+           COMMAND settling_column --dx 0.02 --times 0,0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/example_settling_column)
+  add_test(NAME example_sedimentation_column
+           COMMAND sedimentation_column --dx 0.003 --t-end 60 --out ${CMAKE_CURRENT_BINARY_DIR}/example_sedimentation_column)
+  set_tests_properties(example_settling_column example_sedimentation_column PROPERTIES
+                       LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  add_test(NAME example_settling_column_rejects_bad_input COMMAND settling_column --alpha0 0.7)
+  set_tests_properties(example_settling_column_rejects_bad_input PROPERTIES
+                       LABELS "example" PASS_REGULAR_EXPRESSION "--alpha0 must be in")
+endif()

@@ -4,6 +4,7 @@
 #                                            phase validations) and a ctest run of them
 #   scripts/gpu_two_phase.sh OUT_DIR bench   CUDA build of the 3D benchmark and the two-phase
 #                                            throughput table (h/dx 1.3 and 2.0, each closure)
+#   scripts/gpu_two_phase.sh OUT_DIR all     both, with a shorter benchmark table
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/gpu-out}; mode=${2:-tests}; budget=${3:-560}
@@ -15,16 +16,33 @@ cmake -S . -B build/gpu -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON \
   -DTWOPHASE_SPH_ENABLE_TESTS=ON -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON \
   > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
-if [ "$mode" = tests ]; then
-  targets="validation_test_settling_column validation_test_still_water_sediment validation_test_two_phase_backends \
+if [ "$mode" = tests ] || [ "$mode" = all ]; then
+  targets="validation_test_sedimentation_column validation_test_settled_bed validation_test_poiseuille_sediment \
+validation_test_settling_column validation_test_still_water_sediment validation_test_two_phase_backends \
 operators_test_two_phase_operators closures_test_settling_characteristics closures_test_hindered_settling \
 closures_test_mixture_eos closures_test_sediment_pressure validation_test_hydrostatic validation_test_dam_break_2d sand_dump_2d"
   cmake --build build/gpu -j"$(nproc)" --target $targets > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
   echo "== built in $(( $(date +%s) - start )) s"
-  timeout $(( $(left) - 15 )) ctest --test-dir build/gpu -R "settling|still_water|two_phase|hindered|mixture_eos|sediment_pressure|validation_test_hydrostatic$|validation_test_dam_break_2d$|example_sand_dump" \
-    -j6 --timeout $(( $(left) - 30 )) --output-on-failure > "$out/ctest.log" 2>&1
+  [ "$mode" = all ] && targets="$targets dam_break_3d_benchmark"
+  tb=$(( $(left) - 15 )); [ "$mode" = all ] && tb=$(( $(left) - 170 ))
+  timeout $tb ctest --test-dir build/gpu -R "settling|still_water|two_phase|hindered|mixture_eos|sediment_pressure|sedimentation|settled_bed|poiseuille_sediment|validation_test_hydrostatic$|validation_test_dam_break_2d$|example_sand_dump" \
+    -j8 --timeout $(( tb - 10 )) --output-on-failure > "$out/ctest.log" 2>&1
   echo "== ctest rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|Failed|\*\*\*" "$out/ctest.log" | head -40
-else
+fi
+if [ "$mode" = all ]; then
+  b=build/gpu/benchmarks/dam_break_3d_benchmark
+  run() { timeout $(( $(left) - 5 )) $b --steps 20 --warmup 3 "$@" 2>&1 | grep -v "^wrote" ; }
+  run --physics base --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_base.csv
+  run --physics two_phase --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_water.csv
+  run --physics two_phase --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_sed.csv
+  run --physics two_phase_full --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_full_sed.csv
+  run --physics two_phase_no_filter --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_no_filter_sed.csv
+  run --physics two_phase_contact --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_contact_sed.csv
+  run --physics two_phase_sps --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_sps_sed.csv
+  run --physics two_phase --sediment 0.1 --dx 0.004 --h-over-dx 1.3 --out /tmp/tp_two_phase_large.csv
+  echo "== bench done at $(( $(date +%s) - start )) s"
+  cat /tmp/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"
+elif [ "$mode" = bench ]; then
   cmake --build build/gpu -j"$(nproc)" --target dam_break_3d_benchmark > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
   echo "== built in $(( $(date +%s) - start )) s"
   b=build/gpu/benchmarks/dam_break_3d_benchmark

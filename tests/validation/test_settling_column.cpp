@@ -16,7 +16,7 @@
 //
 // Error: relative L1, Σ_i V_i |α_i − α_C(z_i, t)| / (W ∫α0 dz) over fluid particles.
 // Tolerances:
-// - kL1Tol(dx) = 1.5 dx/L_bump · 4: the upwind flux is first order; its numerical diffusion
+// - kL1Tol(dx) = 1.5 dx/L_bump · 4: the sediment flux (Rusanov, default) is first order; its diffusion
 //   smears a profile of length scale L = 0.4 m by O(dx/L) in L1 (relative). Measured errors sit
 //   below a quarter of this bound at the resolutions run (see the printed table).
 // - Form discrimination: at the finest resolution run, the error against form C must be smaller

@@ -53,6 +53,7 @@ struct scatter_plot_options {
     double y_min = 0.0, y_max = 0.0;
     double value_min = 0.0, value_max = 0.0;
     int marker_radius = 1; ///< 0 draws single pixels, r > 0 filled discs of radius r
+    bool equal_axes = true; ///< one scale for both axes (particle pictures); false: a graph filling the frame
     std::string title;     ///< drawn in upper case; characters without a glyph are left blank
     rgb8 background{255, 255, 255};
     rgb8 foreground{0, 0, 0};
@@ -173,11 +174,13 @@ inline image scatter_plot(std::span<const double> x, std::span<const double> y, 
     const auto [ymin, ymax] = detail::resolve_range(opt.y_min, opt.y_max, y);
     const auto [vmin, vmax] = detail::resolve_range(opt.value_min, opt.value_max, value);
 
-    // Equal axis scaling: one pixel per `1/scale` data units in both directions.
-    const double scale = std::min(static_cast<double>(avail_w - 1) / (xmax - xmin),
-                                  static_cast<double>(avail_h - 1) / (ymax - ymin));
-    const int frame_w = std::max(1, static_cast<int>(std::lround((xmax - xmin) * scale)));
-    const int frame_h = std::max(1, static_cast<int>(std::lround((ymax - ymin) * scale)));
+    // Equal axis scaling (one pixel per `1/scale` data units in both directions), or a graph.
+    const double scale_x0 = static_cast<double>(avail_w - 1) / (xmax - xmin);
+    const double scale_y0 = static_cast<double>(avail_h - 1) / (ymax - ymin);
+    const double scale_x = opt.equal_axes ? std::min(scale_x0, scale_y0) : scale_x0;
+    const double scale_y = opt.equal_axes ? scale_x : scale_y0;
+    const int frame_w = std::max(1, static_cast<int>(std::lround((xmax - xmin) * scale_x)));
+    const int frame_h = std::max(1, static_cast<int>(std::lround((ymax - ymin) * scale_y)));
     const int fx0 = margin_left + (avail_w - 1 - frame_w) / 2;
     const int fy0 = margin_top + (avail_h - 1 - frame_h) / 2;
     const int fx1 = fx0 + frame_w;
@@ -190,8 +193,8 @@ inline image scatter_plot(std::span<const double> x, std::span<const double> y, 
     const int r = opt.marker_radius;
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-        const double px = fx0 + (x[i] - xmin) * scale;
-        const double py = fy1 - (y[i] - ymin) * scale;
+        const double px = fx0 + (x[i] - xmin) * scale_x;
+        const double py = fy1 - (y[i] - ymin) * scale_y;
         if (px < fx0 - r - 1 || px > fx1 + r + 1 || py < fy0 - r - 1 || py > fy1 + r + 1) continue;
         const int cx = static_cast<int>(std::lround(px));
         const int cy = static_cast<int>(std::lround(py));
