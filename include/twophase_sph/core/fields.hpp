@@ -98,8 +98,8 @@ struct sediment_volume_rate : detail::real_scalar { static constexpr const char*
 struct sediment_acceleration : detail::real_vector { static constexpr const char* label = "sediment_acceleration"; };
 /// Sediment (inter-granular) pressure p_s (Pa).
 struct sediment_pressure : detail::real_scalar { static constexpr const char* label = "sediment_pressure"; };
-/// Kinematic sediment stress τ_s = (ν_s + ν_t,s)(∇u_s + ∇u_sᵀ) − (p_s/ρ_s) δ (m²/s²).
-struct sediment_stress : detail::real_symmetric_tensor { static constexpr const char* label = "sediment_stress"; };
+/// Kinematic viscosity of the sediment phase, ν_s + ν_t,s (friction plus eddy), m²/s.
+struct sediment_viscosity : detail::real_scalar { static constexpr const char* label = "sediment_viscosity"; };
 /// Water partial stress α_fρ_f τ_f^SPS = α_fρ_f ν_t,f (∇u_f + ∇u_fᵀ) (Pa).
 struct water_stress : detail::real_symmetric_tensor { static constexpr const char* label = "water_stress"; };
 /// Turbulent (SPS) viscosity of the water ν_t,f (m²/s).

@@ -8,7 +8,8 @@
 ///                    2 {α_s,a max[w_a·∇_aW_ab, 0] + α_s,b min[w_b·∇_aW_ab, 0]} or Rusanov's)
 ///   A_f = −(1/ρ_f0) Σ_b V_b (p_a + p_b)∇_aW_ab + viscosity + (1/(α_fρ_f)_a) Σ_b V_b (T_f,a + T_f,b)·∇_aW_ab
 ///         + g + (γ α_s/(α_fρ_f))_a ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
-///   A_s = −(1/ρ_s) Σ_b V_b (p_a + p_b)∇_aW_ab + Σ_b V_b [τ_s,a + τ_s,b][1 + ½ ln(α_s,b/α_s,a)]·∇_aW_ab
+///   A_s = −(1/ρ_s) Σ_b V_b (p_a + p_b)∇_aW_ab − (1/ρ_s) Σ_b V_b (p_s,a + p_s,b)[1 + ½ ln(α_s,b/α_s,a)]∇_aW_ab
+///         + Σ_b V_b w_ab (ν_sed,a + ν_sed,b) (r_ab·∇_aW_ab)/(r² + 0.01 h²) (u_s,a − u_s,b)
 ///         + g − (γ_a/ρ_s) ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
 ///         + 2 Σ_b V_b min[w_b·∇_aW_ab, 0] (u_s,a − u_s,b)
 /// The drag ∓γ(u_f − u_s) is left out of A_f, A_s: the integrator applies it exactly.
@@ -31,8 +32,15 @@
 ///   talk's settling column, α_s0 0.2, ω_s 0.1 m/s, with or without the factor, smaller Δt not
 ///   helping); the talk's mixture Shepard filter, "to damp pressure oscillation", every 10 steps
 ///   keeps them at the level of the physical back-flow. two_phase therefore filters by default.
-/// - Walls: in the sediment stress sum a wall neighbour mirrors particle a (τ_b = τ_a, α_b = α_a),
-///   which holds a packed bed up against the wall; walls take no part in sediment fluxes.
+/// - Sediment stress: the talk's form Σ V_b [τ_a + τ_b][1 + ½ ln(α_b/α_a)]·∇W for the isotropic
+///   part −(p_s/ρ_s) δ; the viscous part ν_sed (∇u_s + ∇u_sᵀ) through a Morris pair Laplacian
+///   (weight w_ab = 2α̃_b/(α̃_a + α̃_b)). Measured: with the talk's nested form (velocity gradients,
+///   then the stress sum) the friction viscosity of a bed at rest (ν_s at its cap 0.1 m²/s)
+///   let pressure noise grow 4.5× and the kinetic energy 60× over 80 √(H/g) above a settled bed
+///   (tests/validation/test_settled_bed.cpp, full); with the pair Laplacian it stays bounded.
+/// - Walls: in the sediment stress sums a wall neighbour mirrors particle a (p_s,b = p_s,a,
+///   α_b = α_a, u_s,b = 0: no-slip), which holds a packed bed up against the wall; walls take
+///   no part in sediment fluxes.
 #pragma once
 
 #include "twophase_sph/closures/density_diffusion.hpp"
@@ -82,7 +90,6 @@ struct two_phase_rates {
   two_phase_constants<Dim, Real> k;
 
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
-    constexpr int n_tau = Dim * (Dim + 1) / 2;
     const std::uint8_t fluid = std::uint8_t(fields::particle_kind::fluid);
     const vec<Dim, Real> x_a = load<fields::position>(v, a);
     const vec<Dim, Real> uf_a = load<fields::velocity>(v, a);
@@ -102,10 +109,12 @@ struct two_phase_rates {
     const Real* alpha = v.template data<fields::sediment_fraction>();
     const std::uint8_t* kind = v.template data<fields::kind>();
 
-    Real tau_a[n_tau] = {};
+    Real ps_a = Real(0), nus_a = Real(0);  // sediment pressure and viscosity (stress pass)
     if constexpr (HasStress) {
-      for (int c = 0; c < n_tau; ++c) tau_a[c] = v.template data<fields::sediment_stress>(c)[a];
+      ps_a = load<fields::sediment_pressure>(v, a);
+      nus_a = load<fields::sediment_viscosity>(v, a);
     }
+    const Real alpha_floor_a = alpha_a > k.alpha_floor ? alpha_a : k.alpha_floor;
     Real div = Real(0), flux = Real(0), drho_f = Real(0);
     vec<Dim, Real> grad_p = vec<Dim, Real>::Zero(), visc = vec<Dim, Real>::Zero(), stress_f = vec<Dim, Real>::Zero(),
                    stress_s = vec<Dim, Real>::Zero(), grad_ln = vec<Dim, Real>::Zero(),
@@ -149,9 +158,9 @@ struct two_phase_rates {
           }
       }
       if (!fluid_b) {
-        if constexpr (HasStress) {  // mirrored sediment stress at walls
-          for (int i = 0; i < Dim; ++i)
-            for (int j = 0; j < Dim; ++j) stress_s[i] += vol_b * Real(2) * tau_a[closures::symmetric_index<Dim>(i, j)] * grad_w[j];
+        if constexpr (HasStress) {  // a wall mirrors particle a's sediment state (α_b = α_a, u_s,b = 0)
+          stress_s -= grad_w * (vol_b * Real(2) * ps_a / k.rho_s);
+          stress_s += us_a * (vol_b * Real(2) * nus_a * f * r2 / (r2 + Real(0.01) * h * h));
         }
         return;
       }
@@ -164,12 +173,16 @@ flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
       if constexpr (HasStress || Turbulence::enabled) {
         const Real ln_ratio = std::log(alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor) - la;
         if constexpr (HasStress) {
-          const Real weight = vol_b * (Real(1) + Real(0.5) * ln_ratio);
-          for (int i = 0; i < Dim; ++i)
-            for (int j = 0; j < Dim; ++j) {
-              const int c = closures::symmetric_index<Dim>(i, j);
-              stress_s[i] += weight * (tau_a[c] + v.template data<fields::sediment_stress>(c)[b]) * grad_w[j];
-            }
+          // isotropic part of the talk's sediment stress sum, τ_s = −(p_s/ρ_s) δ
+          const Real ps_b = v.template data<fields::sediment_pressure>()[b];
+          stress_s -= grad_w * (vol_b * (Real(1) + Real(0.5) * ln_ratio) * (ps_a + ps_b) / k.rho_s);
+          // viscous part (1/α_s) ∇·(α_s ν_sed ∇u_s) as a pair Laplacian (Morris form), weighted
+          // 2α̃_b/(α̃_a + α̃_b): 1 in a uniform bed, → 0 next to a particle without sediment
+          const Real alpha_fb = alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor;
+          const Real weight = Real(2) * alpha_fb / (alpha_floor_a + alpha_fb);
+          const Real nu_ab = nus_a + v.template data<fields::sediment_viscosity>()[b];
+          stress_s += (us_a - load<fields::sediment_velocity>(v, b)) *
+                      (vol_b * weight * nu_ab * f * r2 / (r2 + Real(0.01) * h * h));
         }
         if constexpr (Turbulence::enabled) grad_ln += grad_w * (vol_b * ln_ratio);
       }

@@ -2,10 +2,10 @@
 /// \brief The two-phase stress pass (runs only with a sediment pressure or a turbulence model):
 ///   G_k,a = Σ_b V_b (u_k,b − u_k,a) ⊗ ∇_aW_ab  (k = f, s; all neighbours, walls at rest),
 ///   |S_k| = √(2 S:S),  ν_t,k = turbulence.eddy_viscosity(|S_k|, α_s),
-///   p_s = pressure(α_s, |S_s|),  ν_s = η p_s/(ρ_s max(|S_s|, floor)) ≤ ν_max,
-///   τ_s = (ν_s + ν_t,s)(G_s + G_sᵀ) − (p_s/ρ_s) δ   (kinematic, fields::sediment_stress),
+///   p_s = pressure(α_s, |S_s|)                         (fields::sediment_pressure),
+///   ν_sed = η p_s/(ρ_s max(|S_s|, floor)) [≤ ν_max] + ν_t,s (fields::sediment_viscosity),
 ///   T_f = (α_fρ_f) ν_t,f (G_f + G_fᵀ)             (partial stress in Pa, fields::water_stress).
-/// Wall particles hold zero stress (the rates pass mirrors the sediment stress at walls).
+/// Wall particles hold zero (the rates pass mirrors the sediment state at walls).
 ///
 /// Decision on the units of τ (MODEL.md open point): the talk's τ^0 and τ^SPS are kinematic
 /// (ν × strain). The water term (1/(α_fρ_f)) ∂[α_fρ_f τ_f]/∂x_j is discretised as
@@ -13,6 +13,9 @@
 /// sediment term, (1/(α_sρ_s)) ∂[α_sρ_s τ_s]/∂x_j = ∂τ_s/∂x_j + τ_s ∂ln α_s/∂x_j, as the talk's
 /// Σ_b V_b [τ_s,a + τ_s,b][1 + ½ ln(α_s,b/α_s,a)]·∇_aW_ab with the kinematic τ_s: then both
 /// sums have units of acceleration, and the talk's "τ_s/(α_sρ_s)" is read as τ_s^kinematic.
+/// The rates pass applies this form to the isotropic part −(p_s/ρ_s) δ; the viscous part
+/// ν_sed (∇u_s + ∇u_sᵀ) goes through a Morris-type pair Laplacian instead (see
+/// two_phase_rates.hpp: the nested-gradient form let pressure noise grow over a settled bed).
 #pragma once
 
 #include "twophase_sph/core/fields.hpp"
@@ -44,13 +47,13 @@ struct two_phase_stress_pass {
   Kernel kernel;
   Pressure sediment_pressure;
   Turbulence turbulence;
-  Real rho_s;
+  Real rho_s;  ///< unused by the pass (kept for the interface)
 
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
     constexpr int n = Dim * (Dim + 1) / 2;
-    Real tau_s[n], t_f[n];
-    for (int k = 0; k < n; ++k) tau_s[k] = t_f[k] = Real(0);
-    Real p_s = Real(0), nu_max = Real(0), nu_t_f = Real(0);
+    Real t_f[n];
+    for (int k = 0; k < n; ++k) t_f[k] = Real(0);
+    Real p_s = Real(0), nu_max = Real(0), nu_t_f = Real(0), nu_sed = Real(0);
     if (load<fields::kind>(v, a) == std::uint8_t(fields::particle_kind::fluid)) {
       const vec<Dim, Real> uf_a = load<fields::velocity>(v, a);
       const vec<Dim, Real> us_a = load<fields::sediment_velocity>(v, a);
@@ -78,18 +81,14 @@ struct two_phase_stress_pass {
         nu_t_f = turbulence.eddy_viscosity(strain_rate_magnitude<Dim, Real>(Gf), alpha);
         nu_t_s = turbulence.eddy_viscosity(s_s, alpha);
       }
-      const Real nu_sed = nu_s + nu_t_s;
+      nu_sed = nu_s + nu_t_s;
       const Real qa = q[a];
       for (int i = 0; i < Dim; ++i)
-        for (int j = i; j < Dim; ++j) {
-          const int k = closures::symmetric_index<Dim>(i, j);
-          tau_s[k] = nu_sed * (Gs(i, j) + Gs(j, i)) - (i == j ? p_s / rho_s : Real(0));
-          t_f[k] = qa * nu_t_f * (Gf(i, j) + Gf(j, i));
-        }
+        for (int j = i; j < Dim; ++j) t_f[closures::symmetric_index<Dim>(i, j)] = qa * nu_t_f * (Gf(i, j) + Gf(j, i));
       nu_max = nu_sed > nu_t_f ? nu_sed : nu_t_f;
     }
-    for (int k = 0; k < n; ++k) v.template data<fields::sediment_stress>(k)[a] = tau_s[k];
     ref<fields::sediment_pressure>(v, a) = p_s;
+    ref<fields::sediment_viscosity>(v, a) = nu_sed;
     ref<fields::max_viscosity>(v, a) = nu_max;
     if constexpr (Turbulence::enabled) {
       for (int k = 0; k < n; ++k) v.template data<fields::water_stress>(k)[a] = t_f[k];

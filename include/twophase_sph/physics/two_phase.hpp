@@ -101,7 +101,7 @@ struct two_phase {
                                  fields::sediment_volume_start, fields::sediment_velocity_start,
                                  fields::sediment_volume_rate, fields::sediment_acceleration>;
   using stress_fields = std::conditional_t<has_stress_pass,
-                                           field_list<fields::sediment_pressure, fields::sediment_stress,
+                                           field_list<fields::sediment_pressure, fields::sediment_viscosity,
                                                       fields::max_viscosity>,
                                            field_list<>>;
   /// Every field a two-phase simulation stores (and nothing else).
