@@ -17,3 +17,13 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/dam_break_3d_smoke.csv)
   set_tests_properties(benchmark_dam_break_3d_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 endif()
+
+add_executable(accuracy_benchmark)
+twophase_sph_target_sources(accuracy_benchmark accuracy/accuracy_benchmark.cpp)
+target_link_libraries(accuracy_benchmark PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME benchmark_accuracy_smoke
+           COMMAND accuracy_benchmark --cases poiseuille --resolutions 10 --h-over-dx 1.3
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke.csv)
+  set_tests_properties(benchmark_accuracy_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+endif()

@@ -20,11 +20,12 @@ if [ "$mode" = tests ] || [ "$mode" = all ]; then
   targets="validation_test_sedimentation_column validation_test_settled_bed validation_test_poiseuille_sediment \
 validation_test_settling_column validation_test_still_water_sediment validation_test_two_phase_backends \
 operators_test_two_phase_operators closures_test_settling_characteristics closures_test_hindered_settling \
-closures_test_mixture_eos closures_test_sediment_pressure validation_test_hydrostatic validation_test_dam_break_2d sand_dump_2d"
+closures_test_mixture_eos closures_test_sediment_pressure sand_dump_2d"
+  [ "$mode" = tests ] && targets="$targets validation_test_hydrostatic validation_test_dam_break_2d"
   cmake --build build/gpu -j"$(nproc)" --target $targets > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
   echo "== built in $(( $(date +%s) - start )) s"
   [ "$mode" = all ] && targets="$targets dam_break_3d_benchmark"
-  tb=$(( $(left) - 15 )); [ "$mode" = all ] && tb=$(( $(left) - 170 ))
+  tb=$(( $(left) - 15 )); [ "$mode" = all ] && tb=$(( $(left) - 150 ))
   timeout $tb ctest --test-dir build/gpu -R "settling|still_water|two_phase|hindered|mixture_eos|sediment_pressure|sedimentation|settled_bed|poiseuille_sediment|validation_test_hydrostatic$|validation_test_dam_break_2d$|example_sand_dump" \
     -j8 --timeout $(( tb - 10 )) --output-on-failure > "$out/ctest.log" 2>&1
   echo "== ctest rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|Failed|\*\*\*" "$out/ctest.log" | head -40
@@ -39,7 +40,6 @@ if [ "$mode" = all ]; then
   run --physics two_phase_no_filter --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_no_filter_sed.csv
   run --physics two_phase_contact --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_contact_sed.csv
   run --physics two_phase_sps --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_sps_sed.csv
-  run --physics two_phase --sediment 0.1 --dx 0.004 --h-over-dx 1.3 --out /tmp/tp_two_phase_large.csv
   echo "== bench done at $(( $(date +%s) - start )) s"
   cat /tmp/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"
 elif [ "$mode" = bench ]; then

@@ -1,0 +1,254 @@
+// accuracy_benchmark: run time against error. Sweeps the knobs a user turns over cases with a
+// trusted reference and writes one CSV row per run: every setting, particles, steps, wall time,
+// particle-steps per second and the error against the reference.
+//
+// Cases (--cases, comma-separated):
+//   settling     two-phase settling column (α_s0 0.2, ω_s 0.1 m/s) to τ = 0.2; relative L1 of α_s
+//                against the exact Kynch form-C solution (tests/support/settling_characteristics.hpp)
+//   poiseuille   single-phase plane Poiseuille flow from rest (L = 1 mm) to t = 0.2 s; max |u − u_series|
+//                over the centre-line speed
+//   hydrostatic  single-phase water at rest in a 2-D tank (H = 0.2 m) for 1 s; max over height bins
+//                of |p̄ − ρ g (H_s − z)| / (ρ g H), bins averaged over the last 0.25 s
+// Knobs (comma-separated lists; every combination is run):
+//   --resolutions  particles per reference length (settling: per 0.4 m bump; Poiseuille: across
+//                  the channel; hydrostatic: over the depth)      [20,40]
+//   --h-over-dx    [1.3,2.0]       --cfl [0.2]      --precision float,double [double]
+//   --kernels      wendland_c2,quintic_spline [wendland_c2]
+//   --filter-period (settling only: mixture Shepard period, 0 = off) [10]
+//   --out F        CSV file [accuracy_benchmark.csv]
+// Plot: benchmarks/accuracy/plot_accuracy.py F (error against wall time per case, Pareto front).
+#include "../../tests/support/settling_characteristics.hpp"
+
+#include <twophase_sph/kernels/quintic_spline.hpp>
+#include <twophase_sph/physics/single_phase.hpp>
+#include <twophase_sph/scenes/sediment_scenes.hpp>
+#include <twophase_sph/scenes/tank_scenes.hpp>
+#include <twophase_sph/simulation.hpp>
+#include <twophase_sph/two_phase_simulation.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tps = twophase_sph;
+namespace f = twophase_sph::fields;
+
+namespace {
+struct setting {
+  std::string case_name, kernel, precision;
+  int resolution = 20;
+  double h_over_dx = 1.3, cfl = 0.2;
+  int filter_period = 10;
+};
+struct outcome {
+  long particles = 0, steps = 0;
+  double wall = 0, error = 0;
+  std::string metric;
+};
+
+template <class F>
+double timed(F&& run) {
+  const auto a = std::chrono::steady_clock::now();
+  run();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+template <class Real, template <int, class> class Kernel>
+outcome settling(const setting& s) {
+  auto run = [&](auto physics_tag) {
+    using sim_t = tps::simulation<2, Real, decltype(physics_tag)>;
+    tps::scenes::settling_column_geometry g;
+    g.alpha0 = 0.2, g.dx = 0.4 / s.resolution;
+    typename sim_t::parameters p;
+    p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
+    p.eos.c0 = 15, p.rho_s = 2650, p.drag.omega_s = Real(0.1), p.viscosity.alpha = Real(0.05), p.held_axes = 1;
+    if (s.filter_period > 0) p.filter_period = s.filter_period;
+    sim_t sim(tps::scenes::settling_column_2d<Real>(g), p);
+    outcome o;
+    o.particles = sim.particles().size();
+    o.wall = timed([&] { sim.run_until(Real(0.8)); });
+    o.steps = sim.step_count();
+    const auto h = sim.host_copy();
+    const double tau = double(sim.time()) * 0.1 / 0.4, width = g.width_cells * g.dx;
+    double err = 0;
+    for (int i = 0; i < h.size(); ++i) {
+      if (h.template component<f::kind>()[i] != 0) continue;
+      const double z = h.template component<f::position>(1)[i];
+      const double vol = double(h.template component<f::mass>()[i]) / double(h.template component<f::density>()[i]);
+      err += vol * std::abs(double(h.template component<f::sediment_fraction>()[i]) -
+                            tps::testing::settling_fraction(tps::testing::settling_form::C, z / 0.4, tau, 0.2));
+    }
+    o.error = err / (width * 0.2 * 0.4 / 2);
+    o.metric = "relative L1 of alpha_s vs Kynch form C at tau 0.2";
+    return o;
+  };
+  if (s.filter_period > 0) return run(tps::two_phase<tps::kernel<Kernel>>{});
+  return run(tps::two_phase<tps::kernel<Kernel>, tps::density_filter<tps::filters::none>>{});
+}
+
+double poiseuille_series(double z, double t, double L, double nu, double F) {
+  const double pi = 3.14159265358979323846;
+  double u = F / (2 * nu) * z * (L - z);
+  for (int n = 0; n < 200; ++n) {
+    const double k = 2 * n + 1;
+    u -= 4 * F * L * L / (nu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / L) * std::exp(-k * k * pi * pi * nu * t / (L * L));
+  }
+  return u;
+}
+
+template <class Real, template <int, class> class Kernel>
+outcome poiseuille(const setting& s) {
+  using physics = tps::single_phase<tps::kernel<Kernel>, tps::viscosity<tps::closures::laminar_morris>,
+                                    tps::density_diffusion<tps::closures::no_density_diffusion>>;
+  using sim_t = tps::simulation<2, Real, physics>;
+  const double L = 1e-3, nu = 1e-6, F = 1e-4, dx = L / s.resolution, u_max = F * L * L / (8 * nu);
+  typename sim_t::parameters p;
+  p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
+  p.viscosity.nu = Real(nu);
+  p.body_force = tps::vec<2, Real>(Real(F), 0);
+  p.eos.c0 = Real(10 * u_max * 100);
+  const int layers = s.h_over_dx > 1.6 ? 5 : 3;
+  sim_t sim(tps::scenes::poiseuille_channel_2d<Real>(Real(L), Real(10 * dx), Real(dx), layers), p);
+  outcome o;
+  o.particles = sim.particles().size();
+  o.wall = timed([&] { sim.run_until(Real(0.2)); });
+  o.steps = sim.step_count();
+  const auto h = sim.host_copy();
+  for (int i = 0; i < h.size(); ++i) {
+    if (h.template component<f::kind>()[i] != 0) continue;
+    const double z = h.template component<f::position>(1)[i], u = h.template component<f::velocity>(0)[i];
+    o.error = std::max(o.error, std::abs(u - poiseuille_series(z, double(sim.time()), L, nu, F)) / u_max);
+  }
+  o.metric = "max |u - series| / u_max at t 0.2 s";
+  return o;
+}
+
+template <class Real, template <int, class> class Kernel>
+outcome hydrostatic(const setting& s) {
+  using sim_t = tps::simulation<2, Real, tps::single_phase<tps::kernel<Kernel>>>;
+  const double g = 9.81, rho0 = 1000, H = 0.2, dx = H / s.resolution;
+  tps::scenes::tank_geometry<Real> geo;
+  geo.dx = Real(dx);
+  geo.tank_length = geo.water_length = Real(2 * H);
+  geo.water_height = Real(H), geo.tank_height = Real(1.5 * H);
+  geo.wall_layers = s.h_over_dx > 1.6 ? 5 : 3;
+  typename sim_t::parameters p;
+  p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
+  p.eos.c0 = Real(10 * std::sqrt(g * H));
+  sim_t sim(tps::scenes::water_column_in_tank<2, Real>(geo), p);
+  const int bins = 4;
+  std::vector<double> ps(bins, 0), zs(bins, 0);
+  std::vector<long> n(bins, 0);
+  double top = 0;
+  long samples = 0;
+  outcome o;
+  o.particles = sim.particles().size();
+  o.wall = timed([&] {
+    sim.run_until(Real(1.0), [&](const sim_t& sm) {
+      if (sm.time() < Real(0.75)) return;
+      const auto hh = sm.host_copy();
+      top += sm.observe().top, ++samples;
+      for (int i = 0; i < hh.size(); ++i) {
+        if (hh.template component<f::kind>()[i] != 0) continue;
+        const double z = hh.template component<f::position>(1)[i];
+        const int b = std::min(bins - 1, std::max(0, int(z / H * bins)));
+        ps[b] += hh.template component<f::pressure>()[i], zs[b] += z, ++n[b];
+      }
+    });
+  });
+  o.steps = sim.step_count();
+  const double surface = top / samples + dx / 2;
+  for (int b = 0; b < bins; ++b) {
+    const double z = zs[b] / n[b], pm = ps[b] / n[b];
+    o.error = std::max(o.error, std::abs(pm - rho0 * g * (surface - z)) / (rho0 * g * H));
+  }
+  o.metric = "max bin |p - rho g (H_s - z)| / (rho g H), last 0.25 s of 1 s";
+  return o;
+}
+
+template <class Real, template <int, class> class Kernel>
+outcome run_case(const setting& s) {
+  if (s.case_name == "settling") return settling<Real, Kernel>(s);
+  if (s.case_name == "poiseuille") return poiseuille<Real, Kernel>(s);
+  if (s.case_name == "hydrostatic") return hydrostatic<Real, Kernel>(s);
+  throw std::invalid_argument("--cases takes settling, poiseuille, hydrostatic (got " + s.case_name + ")");
+}
+
+template <class T>
+std::vector<T> parse(const std::string& text) {
+  std::vector<T> v;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if constexpr (std::is_same_v<T, std::string>) v.push_back(item);
+    else if constexpr (std::is_same_v<T, int>) v.push_back(std::stoi(item));
+    else v.push_back(std::stod(item));
+  }
+  return v;
+}
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::vector<std::string> cases = {"settling", "poiseuille", "hydrostatic"}, kernels = {"wendland_c2"},
+                           precisions = {"double"};
+  std::vector<int> resolutions = {20, 40}, filters = {10};
+  std::vector<double> ratios = {1.3, 2.0}, cfls = {0.2};
+  std::string out = "accuracy_benchmark.csv";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--cases") cases = parse<std::string>(v);
+    else if (k == "--resolutions") resolutions = parse<int>(v);
+    else if (k == "--h-over-dx") ratios = parse<double>(v);
+    else if (k == "--cfl") cfls = parse<double>(v);
+    else if (k == "--precision") precisions = parse<std::string>(v);
+    else if (k == "--kernels") kernels = parse<std::string>(v);
+    else if (k == "--filter-period") filters = parse<int>(v);
+    else if (k == "--out") out = v;
+    else throw std::invalid_argument("unknown argument " + k + " (see the file comment)");
+  }
+  for (int r : resolutions)
+    if (r < 10 || r > 400) throw std::invalid_argument("--resolutions: each must be in [10, 400]");
+  for (double c : cfls)
+    if (!(c > 0 && c <= 0.5)) throw std::invalid_argument("--cfl: each must be in (0, 0.5]");
+  std::ofstream csv(out);
+  if (!csv) throw std::runtime_error("cannot write " + out);
+  csv << "case,resolution,h_over_dx,kernel,precision,cfl,filter_period,backend,card,particles,steps,wall_s,"
+         "particle_steps_per_s,error,metric\n";
+  for (const auto& c : cases)
+    for (int r : resolutions)
+      for (double q : ratios)
+        for (const auto& k : kernels)
+          for (const auto& pr : precisions)
+            for (double cf : cfls)
+              for (int fp : (c == "settling" ? filters : std::vector<int>{0})) {
+                const setting s{c, k, pr, r, q, cf, fp};
+                outcome o;
+                auto pick = [&](auto real_tag) {
+                  using Real = decltype(real_tag);
+                  if (k == "wendland_c2") return run_case<Real, tps::kernels::wendland_c2>(s);
+                  if (k == "quintic_spline") return run_case<Real, tps::kernels::quintic_spline>(s);
+                  throw std::invalid_argument("--kernels takes wendland_c2, quintic_spline");
+                };
+                if (pr == "float") o = pick(float{});
+                else if (pr == "double") o = pick(double{});
+                else throw std::invalid_argument("--precision takes float, double");
+                csv << c << ',' << r << ',' << q << ',' << k << ',' << pr << ',' << cf << ',' << fp << ','
+                    << tps::device_system_name() << ",\"" << tps::device_name() << "\"," << o.particles << ','
+                    << o.steps << ',' << o.wall << ',' << double(o.particles) * o.steps / o.wall << ',' << o.error
+                    << ",\"" << o.metric << "\"\n"
+                    << std::flush;
+                std::printf("%-11s res %3d h/dx %.1f %-14s %-6s cfl %.2f filter %2d: N %6ld, %6ld steps, %8.2f s, error %.4g\n",
+                            c.c_str(), r, q, k.c_str(), pr.c_str(), cf, fp, o.particles, o.steps, o.wall, o.error);
+                std::fflush(stdout);
+              }
+  std::cout << "wrote " << out << "\n";
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "accuracy_benchmark: error: " << e.what() << "\n";
+  return 2;
+}
