@@ -11,11 +11,20 @@ namespace c = twophase_sph::closures;
 TEST_CASE("contact pressure: zero below onset, continuous, increasing", "[closures][sediment_pressure]") {
   const c::contact_pressure<double> p{};
   for (double a = 0; a <= p.prm.alpha_low; a += 0.01) CHECK(p.pressure(a, 1.0) == 0.0);
+  // continuity: over each step Δα the increase is bounded by Δα times the law's slope at the
+  // step's upper end (p_s is convex and increasing, so the slope there is the largest on the
+  // step); dp/dα = p (r/(α − α_*) + s/(α^* − α)) where the denominator is not floored, and
+  // p r/(α − α_*) where it is. A jump at the onset or at the floor would exceed the bound.
+  auto slope = [&](double a) {
+    const double v = p.pressure(a, 0.0), d = p.prm.alpha_max - a;
+    return v * (p.prm.r / (a - p.prm.alpha_low) + (d > p.prm.contact_floor ? p.prm.s / d : 0.0));
+  };
+  const double step = 1e-4;
   double last = 0;
-  for (double a = p.prm.alpha_low; a < 0.7; a += 1e-4) {
+  for (double a = p.prm.alpha_low + step; a < 0.7; a += step) {
     const double v = p.pressure(a, 0.0);
-    CHECK(v >= last);                 // increasing
-    CHECK(v - last < 0.05 * (1 + v));  // continuous: no jump at the onset or at the floor
+    CHECK(v >= last);                                       // increasing
+    CHECK(v - last <= step * slope(a) * (1 + 1e-9) + 1e-12);  // continuous
     last = v;
   }
   CHECK(std::isfinite(p.pressure(p.prm.alpha_max, 0.0)));  // the floor keeps α^* finite
