@@ -25,7 +25,7 @@ closures_test_mixture_eos closures_test_sediment_pressure sand_dump_2d"
   cmake --build build/gpu -j"$(nproc)" --target $targets > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
   echo "== built in $(( $(date +%s) - start )) s"
   [ "$mode" = all ] && targets="$targets dam_break_3d_benchmark"
-  tb=$(( $(left) - 15 )); [ "$mode" = all ] && tb=$(( $(left) - 150 ))
+  tb=$(( $(left) - 15 )); [ "$mode" = all ] && tb=$(( $(left) - ${GPU_BENCH_S:-150} ))
   timeout $tb ctest --test-dir build/gpu -R "settling|still_water|two_phase|hindered|mixture_eos|sediment_pressure|sedimentation|settled_bed|poiseuille_sediment|validation_test_hydrostatic$|validation_test_dam_break_2d$|example_sand_dump" \
     -j8 --timeout $(( tb - 10 )) --output-on-failure > "$out/ctest.log" 2>&1
   echo "== ctest rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|Failed|\*\*\*" "$out/ctest.log" | head -40
@@ -35,11 +35,13 @@ if [ "$mode" = all ]; then
   run() { timeout $(( $(left) - 5 )) $b --steps 20 --warmup 3 "$@" 2>&1 | grep -v "^wrote" ; }
   run --physics base --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_base.csv
   run --physics two_phase --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_water.csv
-  run --physics two_phase --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_sed.csv
   run --physics two_phase_full --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_full_sed.csv
-  run --physics two_phase_no_filter --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_no_filter_sed.csv
-  run --physics two_phase_contact --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_contact_sed.csv
-  run --physics two_phase_sps --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_sps_sed.csv
+  if [ "${GPU_SHORT:-0}" != 1 ]; then
+    run --physics two_phase --sediment 0.1 --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_two_phase_sed.csv
+    run --physics two_phase_no_filter --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_no_filter_sed.csv
+    run --physics two_phase_contact --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_contact_sed.csv
+    run --physics two_phase_sps --sediment 0.1 --dx 0.006 --h-over-dx 1.3 --out /tmp/tp_two_phase_sps_sed.csv
+  fi
   echo "== bench done at $(( $(date +%s) - start )) s"
   cat /tmp/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"
 elif [ "$mode" = bench ]; then
