@@ -5,6 +5,8 @@
 #   scripts/gpu_two_phase.sh OUT_DIR bench   CUDA build of the 3D benchmark and the two-phase
 #                                            throughput table (h/dx 1.3 and 2.0, each closure)
 #   scripts/gpu_two_phase.sh OUT_DIR all     both, with a shorter benchmark table
+#   scripts/gpu_two_phase.sh OUT_DIR mini    three minutes: two-phase operator and backend-equality
+#                                            tests, and the full two-phase model's throughput
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/gpu-out}; mode=${2:-tests}; budget=${3:-560}
@@ -16,6 +18,20 @@ cmake -S . -B build/gpu -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON \
   -DTWOPHASE_SPH_ENABLE_TESTS=ON -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON \
   > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
+if [ "$mode" = mini ]; then
+  cmake --build build/gpu -j"$(nproc)" --target validation_test_two_phase_backends operators_test_two_phase_operators \
+    dam_break_3d_benchmark > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
+  echo "== built in $(( $(date +%s) - start )) s"
+  for t in validation_test_two_phase_backends operators_test_two_phase_operators; do
+    timeout 60 build/gpu/tests/$t 2>&1 | tail -4 | tee -a "$out/ctest.log"; echo "== $t rc=${PIPESTATUS[0]}" | tee -a "$out/ctest.log"
+  done
+  b=build/gpu/benchmarks/dam_break_3d_benchmark
+  for v in "base 0" "two_phase 0" "two_phase_full 0.1"; do set -- $v
+    timeout $(( $(left) - 5 )) $b --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.01 --h-over-dx 1.3,2.0 --out /tmp/tp_$1_$2.csv 2>&1 | grep -v "^wrote"
+  done
+  cat /tmp/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"; echo "== mini done at $(( $(date +%s) - start )) s"
+  exit 0
+fi
 if [ "$mode" = tests ] || [ "$mode" = all ]; then
   targets="validation_test_sedimentation_column validation_test_settled_bed validation_test_poiseuille_sediment \
 validation_test_settling_column validation_test_still_water_sediment validation_test_two_phase_backends \
