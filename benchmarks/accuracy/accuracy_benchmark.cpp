@@ -26,6 +26,7 @@
 #include <twophase_sph/simulation.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -65,6 +66,8 @@ outcome settling(const setting& s) {
     using sim_t = tps::simulation<2, Real, decltype(physics_tag)>;
     tps::scenes::settling_column_geometry g;
     g.alpha0 = 0.2, g.dx = 0.4 / s.resolution;
+    const double support = Kernel<2, double>(s.h_over_dx * g.dx).support_radius();
+    g.width_cells = std::max(10, int(std::ceil(3 * support / g.dx)) + 1);  // the periodic axis holds 3 supports
     typename sim_t::parameters p;
     p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
     p.eos.c0 = 15, p.rho_s = 2650, p.drag.omega_s = Real(0.1), p.viscosity.alpha = Real(0.05), p.held_axes = 1;
@@ -113,8 +116,9 @@ outcome poiseuille(const setting& s) {
   p.viscosity.nu = Real(nu);
   p.body_force = tps::vec<2, Real>(Real(F), 0);
   p.eos.c0 = Real(10 * u_max * 100);
-  const int layers = s.h_over_dx > 1.6 ? 5 : 3;
-  sim_t sim(tps::scenes::poiseuille_channel_2d<Real>(Real(L), Real(10 * dx), Real(dx), layers), p);
+  const double support = Kernel<2, double>(s.h_over_dx * dx).support_radius();
+  const int layers = int(std::ceil(support / dx)) + 1, length = std::max(10, int(std::ceil(3 * support / dx)) + 1);
+  sim_t sim(tps::scenes::poiseuille_channel_2d<Real>(Real(L), Real(length * dx), Real(dx), layers), p);
   outcome o;
   o.particles = sim.particles().size();
   o.wall = timed([&] { sim.run_until(Real(0.2)); });
@@ -137,7 +141,7 @@ outcome hydrostatic(const setting& s) {
   geo.dx = Real(dx);
   geo.tank_length = geo.water_length = Real(2 * H);
   geo.water_height = Real(H), geo.tank_height = Real(1.5 * H);
-  geo.wall_layers = s.h_over_dx > 1.6 ? 5 : 3;
+  geo.wall_layers = int(std::ceil(Kernel<2, double>(s.h_over_dx * dx).support_radius() / dx)) + 1;
   typename sim_t::parameters p;
   p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
   p.eos.c0 = Real(10 * std::sqrt(g * H));
