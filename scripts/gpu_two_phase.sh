@@ -7,6 +7,12 @@
 #   scripts/gpu_two_phase.sh OUT_DIR all     both, with a shorter benchmark table
 #   scripts/gpu_two_phase.sh OUT_DIR mini    three minutes: two-phase operator and backend-equality
 #                                            tests, and the full two-phase model's throughput
+#   scripts/gpu_two_phase.sh OUT_DIR quick   the two-phase throughput at h/dx 1.3 and 2.0 first (one
+#                                            minute), then the CI-label validations of the water and
+#                                            two-phase models for the rest of the budget
+# Ninja builds every target of a mode at once (the Makefile generator builds several named
+# targets one after another: 9 minutes instead of 1.5 for the test set). ctest runs GPU_CTEST_J
+# tests at a time (default 3: processes sharing one GPU are time-sliced).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/gpu-out}; mode=${2:-tests}; budget=${3:-560}
@@ -14,10 +20,28 @@ start=$(date +%s)
 left() { echo $(( budget - ($(date +%s) - start) )); }
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
-cmake -S . -B build/gpu -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
+gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
+cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON \
   -DTWOPHASE_SPH_ENABLE_TESTS=ON -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON \
   > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
+if [ "$mode" = quick ]; then
+  targets="validation_test_dam_break_2d validation_test_hydrostatic validation_test_two_phase_backends \
+validation_test_settled_bed validation_test_still_water_sediment validation_test_settling_column \
+validation_test_sedimentation_column validation_test_restart dam_break_3d_benchmark"
+  cmake --build build/gpu -j"$(nproc)" --target $targets > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
+  echo "== built in $(( $(date +%s) - start )) s"
+  b=build/gpu/benchmarks/dam_break_3d_benchmark
+  for v in "base 0" "two_phase 0" "two_phase_full 0.1"; do set -- $v
+    timeout 60 $b --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 --out /tmp/tp_$1_$2.csv 2>&1 | grep -v "^wrote"
+  done
+  cat /tmp/tp_*.csv | sort -u > "$out/two_phase_gpu.csv"; echo "== bench done at $(( $(date +%s) - start )) s"
+  tb=$(( $(left) - 10 ))
+  timeout $tb ctest --test-dir build/gpu -R "validation_test_(dam_break_2d|hydrostatic|two_phase_backends|settled_bed|still_water_sediment|settling_column|sedimentation_column|restart)$" \
+    -j"${GPU_CTEST_J:-3}" --timeout $(( tb - 5 )) --output-on-failure > "$out/ctest.log" 2>&1
+  echo "== ctest rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|Failed|\*\*\*" "$out/ctest.log" | head -40
+  exit 0
+fi
 if [ "$mode" = mini ]; then
   cmake --build build/gpu -j"$(nproc)" --target validation_test_two_phase_backends operators_test_two_phase_operators \
     dam_break_3d_benchmark > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
@@ -42,7 +66,7 @@ closures_test_mixture_eos closures_test_sediment_pressure sand_dump_2d"
   echo "== built in $(( $(date +%s) - start )) s"
   [ "$mode" = all ] && targets="$targets dam_break_3d_benchmark"
   tb=$(( $(left) - 15 )); [ "$mode" = all ] && tb=$(( $(left) - ${GPU_BENCH_S:-150} ))
-  timeout $tb ctest --test-dir build/gpu -R "settling|still_water|two_phase|hindered|mixture_eos|sediment_pressure|sedimentation|settled_bed|poiseuille_sediment|validation_test_hydrostatic$|validation_test_dam_break_2d$|example_sand_dump" \
+  timeout $tb ctest --test-dir build/gpu -E "_full$" -R "settling|still_water|two_phase|hindered|mixture_eos|sediment_pressure|sedimentation|settled_bed|poiseuille_sediment|validation_test_hydrostatic$|validation_test_dam_break_2d$|example_sand_dump" \
     -j8 --timeout $(( tb - 10 )) --output-on-failure > "$out/ctest.log" 2>&1
   echo "== ctest rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|Failed|\*\*\*" "$out/ctest.log" | head -40
 fi

@@ -162,7 +162,7 @@ class simulation {
       mark(phase_.filter);
     }
     // runaway: density beyond a factor 2 of ρ0, or speed above the numerical sound speed
-    check_health(particles_, box_, step_, time_, Real(0.5) * eos_.prm.rho0, Real(2) * eos_.prm.rho0, eos_.prm.c0);
+    check_health(Space::policy(scratch_), particles_, box_, step_, time_, Real(0.5) * eos_.prm.rho0, Real(2) * eos_.prm.rho0, eos_.prm.c0);
     mark(phase_.health);
   }
 
@@ -209,7 +209,7 @@ class simulation {
   /// Fluid mass, kinetic energy, front position, largest speed (thrust reductions).
   fluid_observables<Real> observe() const {
     auto v = const_cast<set_type&>(particles_).view();
-    return reduce_observables<Real>(Space::policy(), v, particles_.size());
+    return reduce_observables<Real>(Space::policy(scratch_), v, particles_.size());
   }
   /// Device bytes held: fields + reorder scratch + cell list.
   std::size_t memory_bytes() const { return particles_.memory_bytes() + cells_.memory_bytes(); }
@@ -271,13 +271,13 @@ class simulation {
     for_each_particle(
         operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type>{
             v, cells_.view(particles_), kernel_, visc, diff, turb, eos_, gravity_});
-    check_device("wcsph_rates");
+    check_launch("wcsph_rates");
     mark(phase_.rates);
   }
 
   Real next_dt() {
     if (prm_.fixed_dt > Real(0)) return prm_.fixed_dt;
-    const auto lim = integrators::reduce_step_limits<Real>(Space::policy(), particles_.view(), particles_.size());
+    const auto lim = integrators::reduce_step_limits<Real>(Space::policy(scratch_), particles_.view(), particles_.size());
     const Real h = kernel_.h();
     Real dt = h / (eos_.sound_speed(std::max(lim.rho_max, eos_.prm.rho0)) + std::sqrt(lim.speed2));
     if (lim.acc2 > Real(0)) dt = std::min(dt, std::sqrt(h / std::sqrt(lim.acc2)));
@@ -291,7 +291,7 @@ class simulation {
     Real* out = thrust::raw_pointer_cast(particles_.template component<fields::density_rate>().data());
     for_each_particle(operators::shepard_density<Dim, Real, view_type, kernel_type>{v, cells_.view(particles_), kernel_, out});
     for_each_particle(detail::copy_density<view_type, Real>{v, out});
-    check_device("shepard filter");
+    check_launch("shepard filter");
   }
 
   parameters prm_;
@@ -307,6 +307,7 @@ class simulation {
   phase_times phase_{};
   std::chrono::steady_clock::time_point last_mark_{};
   set_type particles_;
+  mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
   neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
 };
 

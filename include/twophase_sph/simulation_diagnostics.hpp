@@ -65,13 +65,12 @@ struct bit_or {
 /// Throws blow_up_error naming the first unhealthy particle: a non-finite position or velocity,
 /// a speed above speed_max (weakly-compressible SPH needs |u| well below the sound speed), a
 /// density outside (rho_min, rho_max), or a position outside the domain.
-template <class Set, int Dim, class Real>
-void check_health(Set& particles, const neighbours::domain<Dim, Real>& box, long step, Real time, Real rho_min,
+template <class Policy, class Set, int Dim, class Real>
+void check_health(const Policy& policy, Set& particles, const neighbours::domain<Dim, Real>& box, long step, Real time, Real rho_min,
                   Real rho_max, Real speed_max) {
   using view_t = typename Set::view_type;
   const detail::health_flags<view_t, Real> flags{particles.view(), box, rho_min, rho_max, speed_max};
   const thrust::counting_iterator<int> first(0), last(particles.size());
-  const auto policy = Set::space::policy();
   const int all = thrust::transform_reduce(policy, first, last, flags, 0, detail::bit_or{});
   if (all == 0) return;
   const auto it = thrust::find_if(policy, first, last, detail::is_unhealthy<decltype(flags)>{flags});

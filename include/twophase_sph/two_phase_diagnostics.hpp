@@ -57,14 +57,13 @@ struct two_phase_health_flags {
 }  // namespace detail
 
 /// Throws blow_up_error naming the first unhealthy particle (see the file comment).
-template <class Set, int Dim, class Real>
-void check_two_phase_health(Set& particles, const neighbours::domain<Dim, Real>& box, long step, Real time,
+template <class Policy, class Set, int Dim, class Real>
+void check_two_phase_health(const Policy& policy, Set& particles, const neighbours::domain<Dim, Real>& box, long step, Real time,
                             Real rho_min, Real rho_max, Real speed_max) {
   using view_t = typename Set::view_type;
   const detail::two_phase_health_flags<view_t, Real> flags{particles.view(), box, rho_min, rho_max, speed_max,
                                                            Real(1e-6)};
   const thrust::counting_iterator<int> first(0), last(particles.size());
-  const auto policy = Set::space::policy();
   const int all = thrust::transform_reduce(policy, first, last, flags, 0, detail::bit_or{});
   if (all == 0) return;
   const int i = *thrust::find_if(policy, first, last, detail::is_unhealthy<decltype(flags)>{flags});

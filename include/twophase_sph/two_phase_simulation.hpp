@@ -200,7 +200,7 @@ class simulation<Dim, Real, Physics, Space, true> {
       if (step_ % prm_.filter_period == 0) apply_shepard();
       mark(phase_.filter);
     }
-    check_two_phase_health(particles_, box_, step_, time_, Real(0.5) * prm_.eos.rho_f0, Real(2) * prm_.eos.rho_f0,
+    check_two_phase_health(Space::policy(scratch_), particles_, box_, step_, time_, Real(0.5) * prm_.eos.rho_f0, Real(2) * prm_.eos.rho_f0,
                            prm_.eos.c0);
     mark(phase_.health);
   }
@@ -245,7 +245,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   /// Water mass, sediment volume Σ V_s, volume, energy, extremes (double sums).
   two_phase_observables observe() const {
     auto v = const_cast<set_type&>(particles_).view();
-    return reduce_two_phase_observables<Real>(Space::policy(), v, particles_.size(), prm_.rho_s);
+    return reduce_two_phase_observables<Real>(Space::policy(scratch_), v, particles_.size(), prm_.rho_s);
   }
   std::size_t memory_bytes() const { return particles_.memory_bytes() + cells_.memory_bytes(); }
 
@@ -312,14 +312,14 @@ class simulation<Dim, Real, Physics, Space, true> {
         v, cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity}, diffusion_type{prm_.diffusion},
         flux_type{prm_.sediment_flux}, drag_type{prm_.drag}, turb, eos_,
         operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
-    check_device("two_phase_rates");
+    check_launch("two_phase_rates");
     mark(phase_.rates);
   }
 
   Real next_dt() {
     if (prm_.fixed_dt > Real(0)) return prm_.fixed_dt;
     const auto lim = thrust::transform_reduce(
-        Space::policy(), thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(particles_.size()),
+        Space::policy(scratch_), thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(particles_.size()),
         detail::particle_two_phase_step_limits<view_type, Real, has_stress_pass>{particles_.view(), eos_},
         detail::two_phase_step_limits<Real>{}, detail::combine_two_phase_step_limits<Real>{});
     const Real h = kernel_.h();
@@ -337,7 +337,7 @@ class simulation<Dim, Real, Physics, Space, true> {
     Real* scratch = thrust::raw_pointer_cast(particles_.template component<fields::density_rate>().data());
     for_each_particle(operators::mixture_shepard_density<Dim, Real, view_type, kernel_type>{v, cells_.view(particles_), kernel_, scratch});
     for_each_particle(operators::apply_mixture_shepard<view_type, Real>{v, scratch});
-    check_device("mixture shepard filter");
+    check_launch("mixture shepard filter");
   }
 
   parameters prm_;
@@ -353,6 +353,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   phase_times phase_{};
   std::chrono::steady_clock::time_point last_mark_{};
   set_type particles_;
+  mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
   neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
 };
 

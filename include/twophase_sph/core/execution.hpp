@@ -7,6 +7,7 @@
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
+#include "twophase_sph/core/scratch_pool.hpp"
 
 #include <thrust/device_vector.h>
 #include <thrust/execution_policy.h>
@@ -19,14 +20,31 @@
 #if TWOPHASE_SPH_DETAIL_CUDA_COMPILER
 #include <cuda_runtime_api.h>
 #endif
+#if TWOPHASE_SPH_DETAIL_CUDA_COMPILER && THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+#include <thrust/system/cuda/execution_policy.h>
+#define TWOPHASE_SPH_DETAIL_DEVICE_POLICY thrust::cuda::par_nosync
+#else
+#define TWOPHASE_SPH_DETAIL_DEVICE_POLICY thrust::device
+#endif
 
 namespace twophase_sph::memory {
 
 /// Storage in thrust's device system (GPU memory under CUDA, host memory under OMP/CPP).
+///
+/// Under CUDA the policy is `thrust::cuda::par_nosync`: a for_each, gather or copy returns as
+/// soon as its kernel is queued (plain `thrust::device` waits for the device after every
+/// algorithm, which made a small scene's step cost tens of waits). Algorithms that hand a value
+/// to the host (reduce, find_if) still wait, and every copy to the host waits for the work queued
+/// before it on the default stream, so host code always sees finished results.
 struct device {
   template <class T>
   using vector = thrust::device_vector<T>;
-  static auto policy() { return thrust::device; }
+  static auto policy() { return TWOPHASE_SPH_DETAIL_DEVICE_POLICY; }
+  /// The same policy with thrust's temporary storage taken from `pool` (a memory::scratch_pool).
+  template <class Pool>
+  static auto policy(Pool& pool) {
+    return TWOPHASE_SPH_DETAIL_DEVICE_POLICY(pool);
+  }
   static constexpr const char* name = "device";
 };
 
@@ -35,6 +53,10 @@ struct host {
   template <class T>
   using vector = thrust::host_vector<T>;
   static auto policy() { return thrust::host; }
+  template <class Pool>
+  static auto policy(Pool& pool) {
+    return thrust::host(pool);
+  }
   static constexpr const char* name = "host";
 };
 
@@ -61,6 +83,18 @@ inline void check_device(const char* what) {
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
   cudaError_t err = cudaGetLastError();
   if (err == cudaSuccess) err = cudaDeviceSynchronize();
+  if (err != cudaSuccess)
+    throw std::runtime_error(std::string("CUDA error after ") + what + ": " + cudaGetErrorString(err));
+#else
+  (void)what;
+#endif
+}
+
+/// Throws std::runtime_error naming `what` if a kernel launch failed, without waiting for the
+/// device (the hot path: an error in the kernel itself surfaces at the next synchronising call).
+inline void check_launch(const char* what) {
+#if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+  const cudaError_t err = cudaGetLastError();
   if (err != cudaSuccess)
     throw std::runtime_error(std::string("CUDA error after ") + what + ": " + cudaGetErrorString(err));
 #else

@@ -104,7 +104,7 @@ class cell_list {
       throw std::invalid_argument(os.str());
     }
     const int n = particles.size();
-    auto policy = Space::policy();
+    auto policy = Space::policy(scratch_);
     auto pv = particles.view();
     const thrust::counting_iterator<int> first(0), last(n);
 
@@ -134,7 +134,7 @@ class cell_list {
                      detail::compute_ranges<Dim, Real, Order>{grid_, thrust::raw_pointer_cast(keys_.data()),
                                                               thrust::raw_pointer_cast(cell_begin_.data()),
                                                               thrust::raw_pointer_cast(cell_end_.data()), n});
-    check_device("cell_list::build");
+    check_launch("cell_list::build");
     built_for_ = n;
   }
 
@@ -158,10 +158,10 @@ class cell_list {
   const vector_type<std::uint32_t>& permutation() const { return permutation_; }
   const vector_type<std::uint32_t>& keys() const { return keys_; }
 
-  /// Bytes held by the cell structure (keys, permutation, flags, cell ranges).
+  /// Bytes held by the cell structure (keys, permutation, flags, cell ranges, sort scratch).
   std::size_t memory_bytes() const {
     return keys_.capacity() * 4 + permutation_.capacity() * 4 + flags_.capacity() + cell_begin_.capacity() * 4 +
-           cell_end_.capacity() * 4;
+           cell_end_.capacity() * 4 + scratch_.bytes();
   }
 
  private:
@@ -191,6 +191,7 @@ class cell_list {
   cell_grid<Dim, Real> grid_{};
   vector_type<std::uint32_t> keys_, permutation_, cell_begin_, cell_end_;
   vector_type<std::uint8_t> flags_;
+  memory::scratch_pool<Space> scratch_;  // temporary storage of the sort and the search
   int built_for_ = -1;
 };
 
