@@ -7,6 +7,15 @@
 /// \endcode
 /// `r_ab` is x_a − x_b, taken across periodic faces by minimum image; the particle a itself is
 /// visited too (r2 = 0). Neighbours are all b with |r_ab|² < support².
+///
+/// **Batched visits.** Only about one candidate in 3 (2D) to 6 (3D) of the 3^Dim cells is a
+/// neighbour. On a GPU the 32 threads of a warp test their candidates in lock step, so if the pair
+/// work ran at each hit, nearly every step would have some thread with a hit and the warp would
+/// pay the pair work once per *candidate*, not per neighbour. for_each_neighbour therefore first
+/// collects up to TWOPHASE_SPH_NEIGHBOUR_BATCH hits per thread (index, r_ab and r²), and runs the
+/// pair work on the collected hits when any thread of the warp has a full batch (a warp vote),
+/// and at the end. The hits are visited in candidate order either way, so sums are bit-identical
+/// to the unbatched loop. TWOPHASE_SPH_NEIGHBOUR_BATCH sets the batch (0: the plain loop).
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
@@ -14,6 +23,17 @@
 #include "twophase_sph/neighbours/cell_grid.hpp"
 
 #include <cstdint>
+
+/// Neighbours collected per thread before the pair work runs (0: no batching). See the file
+/// comment. Default: 8 in the GPU pass; 0 on CPUs, which have no lock-step threads to gain from it
+/// (measured 0-10 % slower there with batches, benchmarks/NOTES.md).
+#ifndef TWOPHASE_SPH_NEIGHBOUR_BATCH
+#if TWOPHASE_SPH_DEVICE_PASS
+#define TWOPHASE_SPH_NEIGHBOUR_BATCH 8
+#else
+#define TWOPHASE_SPH_NEIGHBOUR_BATCH 0
+#endif
+#endif
 
 namespace twophase_sph::neighbours {
 
@@ -70,13 +90,50 @@ struct cell_list_view {
     }
   }
 
-  /// Calls fn(b, r_ab, r2) for every neighbour b of x_a: r2 < support².
+  /// Calls fn(b, r_ab, r2) for every neighbour b of x_a (r2 < support²), in candidate order,
+  /// batched by TWOPHASE_SPH_NEIGHBOUR_BATCH (see the file comment).
   template <class Fn>
   TWOPHASE_SPH_FORCEINLINE void for_each_neighbour(const vec<Dim, Real>& x_a, Fn&& fn) const {
+    for_each_neighbour_batched<TWOPHASE_SPH_NEIGHBOUR_BATCH>(x_a, fn);
+  }
+
+  /// for_each_neighbour with an explicit batch size (0: fn runs at each hit of the candidate loop).
+  template <int Batch, class Fn>
+  TWOPHASE_SPH_FORCEINLINE void for_each_neighbour_batched(const vec<Dim, Real>& x_a, Fn&& fn) const {
+    static_assert(Batch >= 0 && Batch <= 64, "twophase_sph: the neighbour batch must be in [0, 64]");
     const Real s2 = support2;
-    for_each_candidate(x_a, [&](int b, const vec<Dim, Real>& r_ab, Real r2) {
-      if (r2 < s2) fn(b, r_ab, r2);
-    });
+    if constexpr (Batch == 0) {
+      for_each_candidate(x_a, [&](int b, const vec<Dim, Real>& r_ab, Real r2) {
+        if (r2 < s2) fn(b, r_ab, r2);
+      });
+    } else {
+      int hit[Batch];
+      Real r[Batch][Dim];
+      Real q[Batch];
+      int n = 0;
+      auto flush = [&] {
+        for (int k = 0; k < n; ++k) {
+          vec<Dim, Real> r_ab;
+          for (int d = 0; d < Dim; ++d) r_ab[d] = r[k][d];
+          fn(hit[k], r_ab, q[k]);
+        }
+        n = 0;
+      };
+      for_each_candidate(x_a, [&](int b, const vec<Dim, Real>& r_ab, Real r2) {
+        if (r2 < s2) {
+          hit[n] = b;
+          for (int d = 0; d < Dim; ++d) r[n][d] = r_ab[d];
+          q[n] = r2;
+          ++n;
+        }
+#if TWOPHASE_SPH_DEVICE_PASS
+        if (__any_sync(__activemask(), n == Batch)) flush();  // the warp runs its pair work together
+#else
+        if (n == Batch) flush();
+#endif
+      });
+      flush();
+    }
   }
 };
 

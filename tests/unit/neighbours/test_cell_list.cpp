@@ -17,6 +17,8 @@
 #include <random>
 #include <string>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace tps = twophase_sph;
@@ -52,6 +54,25 @@ struct collect_neighbours {
       }
       ++c;
     });
+    count[a] = c;
+  }
+};
+
+/// An order-sensitive digest of the neighbour sequence of each particle (a running sum whose
+/// value changes if two visits swap), visited with an explicit batch size.
+template <int Dim, class Real, int Batch>
+struct sequence_digest {
+  nb::cell_list_view<Dim, Real> cells;
+  double* digest;
+  int* count;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
+    double h = 0;
+    int c = 0;
+    cells.template for_each_neighbour_batched<Batch>(cells.position(a), [&](int b, const tps::vec<Dim, Real>& r, Real r2) {
+      h = h * 1.000001 + double(b) + 1e-3 * double(r[0]) + 1e-4 * double(r2);
+      ++c;
+    });
+    digest[a] = h;
     count[a] = c;
   }
 };
@@ -179,6 +200,53 @@ TEMPLATE_TEST_CASE("cell list pairs equal brute force", "[neighbours][cell_list]
   SECTION("periodic along y") { check_pairs<D, R, O>(cloud::uniform, {false, true, false}, n, 6); }
   SECTION("periodic along every axis") { check_pairs<D, R, O>(cloud::uniform, {true, true, true}, n, 7); }
   SECTION("periodic on cell faces") { check_pairs<D, R, O>(cloud::faces, {true, true, true}, n, 8); }
+}
+
+TEMPLATE_TEST_CASE("batched neighbour visits keep the candidate order exactly", "[neighbours][cell_list]",
+                   (cfg<2, double, nb::linear_order>), (cfg<3, float, nb::linear_order>)) {
+  // for_each_neighbour collects hits in batches before the pair work runs (cell_list_view.hpp):
+  // every batch size must visit the same neighbours in the same order as the plain loop, so the
+  // order-sensitive digests are equal bit for bit (no tolerance), periodic images included.
+  constexpr int D = TestType::dim;
+  using R = typename TestType::real;
+  const int n = D == 2 ? 900 : 1500;
+  nb::domain<D, R> box;
+  for (int d = 0; d < D; ++d) {
+    box.lo[d] = R(-0.5);
+    box.hi[d] = R(0.5);
+    box.periodic[d] = d == 0;
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  tps::particle_set<D, R, test_fields, tps::memory::host> host(n);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) host.template component<tps::fields::position>(d)[i] = R(u(rng));
+  tps::particle_set<D, R, test_fields> particles(host);
+  nb::cell_list<D, R, typename TestType::order> cells;
+  cells.build(particles, box, R(0.124));
+  const auto view = cells.view(particles);
+  auto run = [&](auto batch_tag) {
+    constexpr int B = decltype(batch_tag)::value;
+    thrust::device_vector<double> digest(n);
+    thrust::device_vector<int> count(n);
+    thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+                     sequence_digest<D, R, B>{view, thrust::raw_pointer_cast(digest.data()),
+                                              thrust::raw_pointer_cast(count.data())});
+    tps::check_device("sequence_digest");
+    return std::pair{thrust::host_vector<double>(digest), thrust::host_vector<int>(count)};
+  };
+  const auto plain = run(std::integral_constant<int, 0>{});
+  int total = 0;
+  for (int a = 0; a < n; ++a) total += plain.second[a];
+  REQUIRE(total > 10 * n);  // enough neighbours for batches to fill and flush many times
+  const auto b1 = run(std::integral_constant<int, 1>{});
+  const auto b5 = run(std::integral_constant<int, 5>{});
+  const auto b8 = run(std::integral_constant<int, 8>{});
+  const auto b64 = run(std::integral_constant<int, 64>{});
+  for (const auto* other : {&b1, &b5, &b8, &b64}) {
+    CHECK(other->second == plain.second);
+    CHECK(other->first == plain.first);
+  }
 }
 
 TEMPLATE_TEST_CASE("cell list reorder keeps every field with its particle", "[neighbours][cell_list]",
