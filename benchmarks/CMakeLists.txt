@@ -27,3 +27,20 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke.csv)
   set_tests_properties(benchmark_accuracy_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 endif()
+
+add_executable(scaling_benchmark)
+twophase_sph_target_sources(scaling_benchmark scaling/scaling_benchmark.cpp)
+target_link_libraries(scaling_benchmark PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME benchmark_scaling_smoke
+           COMMAND scaling_benchmark --n-target 5000 --steps 2 --warmup 1
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/scaling_smoke.csv)
+  set_tests_properties(benchmark_scaling_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  # bad input is refused with a message naming the argument and what is allowed
+  add_test(NAME benchmark_scaling_bad_dim COMMAND scaling_benchmark --dim 4)
+  set_tests_properties(benchmark_scaling_bad_dim PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "error: --dim must be 2 or 3")
+  add_test(NAME benchmark_scaling_bad_physics COMMAND scaling_benchmark --physics single_phase,three_phase)
+  set_tests_properties(benchmark_scaling_bad_physics PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "error: --physics must be a list of single_phase, two_phase, two_phase_full, got 'three_phase'")
+endif()

@@ -15,11 +15,8 @@
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
-#include <thrust/for_each.h>
-#include <thrust/iterator/counting_iterator.h>
-#include <thrust/reduce.h>
+#include "../support/step_timing.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -47,21 +44,6 @@ using physics_two_phase_full = tps::two_phase<tps::sediment_pressure<c::contact_
                                               tps::turbulence<c::damped_smagorinsky>>;
 
 namespace {
-struct count_pairs {
-  tps::neighbours::cell_list_view<3, Real> cells;
-  unsigned long long* real;
-  unsigned long long* checked;
-  TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
-    unsigned long long r = 0, c = 0;
-    const Real s2 = cells.support2;
-    cells.for_each_candidate(cells.position(a), [&](int, const tps::vec<3, Real>&, Real r2) {
-      ++c;
-      r += r2 < s2 ? 1 : 0;
-    });
-    real[a] = r;
-    checked[a] = c;
-  }
-};
 std::vector<double> parse(const std::string& s) {
   std::vector<double> v;
   std::stringstream ss(s);
@@ -90,41 +72,18 @@ void run_variant(const std::string& variant, const std::string& which, const std
       p.eos.c0 = Real(dsph ? 20 * std::sqrt(9.81 * 0.3) : 10 * std::sqrt(9.81 * 0.55 * 2));
       if constexpr (requires { p.viscosity.alpha; }) p.viscosity.alpha = Real(0.1);
       sim_t sim(scene, p);
-      for (int s = 0; s < warmup; ++s) sim.step();
-      // pair statistics of the current state (one force evaluation)
-      const int n = sim.particles().size();
-      thrust::device_vector<unsigned long long> real(n), checked(n);
-      {
-        tps::neighbours::cell_list<3, Real, typename physics::cell_order> cl;
-        cl.build(sim.particles(), sim.domain(), sim.kernel().support_radius());
-        thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                         count_pairs{cl.view(sim.particles()), thrust::raw_pointer_cast(real.data()),
-                                     thrust::raw_pointer_cast(checked.data())});
-      }
-      const double real_pairs = double(thrust::reduce(real.begin(), real.end(), 0ull)) - n;  // minus self
-      const double checked_pairs = double(thrust::reduce(checked.begin(), checked.end(), 0ull));
-      sim.enable_phase_timing(true);
-      for (int s = 0; s < steps; ++s) sim.step();
-      const auto ph = sim.phases();
-      sim.enable_phase_timing(false);
-      tps::synchronize();
-      const double t0 = sim.time();
-      const auto a = std::chrono::steady_clock::now();
-      for (int s = 0; s < steps; ++s) sim.step();
-      tps::synchronize();
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-      const double ps = double(n) * steps / wall;
-      const double evals = 2.0 * steps / wall;
+      const auto t = twophase_sph_bench::time_steps(sim, warmup, steps);
+      const int n = t.n;
+      const auto ph = t.phases_per_step();
       csv << which << ',' << variant << ',' << sediment << ',' << n << ',' << dx << ',' << r << ',' << tps::device_system_name() << ",\""
-          << tps::device_name() << "\",float,wendland_c2," << steps << ',' << sim.time() - t0 << ',' << wall << ','
-          << ps << ',' << real_pairs * evals << ',' << checked_pairs * evals << ',' << real_pairs / n << ','
-          << double(sim.memory_bytes()) / n << ',' << ph.neighbours / steps << ',' << ph.rates / steps << ','
-          << ph.dt / steps << ',' << ph.integrate / steps << ',' << ph.filter / steps << ',' << ph.health / steps
-          << '\n' << std::flush;
+          << tps::device_name() << "\",float,wendland_c2," << steps << ',' << t.sim_time << ',' << t.wall << ','
+          << t.particle_steps_per_s() << ',' << t.real_interactions_per_s() << ',' << t.checked_interactions_per_s() << ','
+          << t.neighbours_per_particle() << ',' << t.bytes_per_particle() << ',' << ph.neighbours << ',' << ph.rates << ','
+          << ph.dt << ',' << ph.integrate << ',' << ph.filter << ',' << ph.health << '\n' << std::flush;
       std::printf("%-12s N=%9d dx=%.4f h/dx=%.1f  %.3e particle-steps/s  %.1f nb/p  %.0f B/p  per step: nb %.2f ms, rates %.2f ms, "
                   "integrate %.2f ms, health %.2f ms\n",
-                  variant.c_str(), n, dx, r, ps, real_pairs / n, double(sim.memory_bytes()) / n, ph.neighbours / steps * 1e3,
-                  ph.rates / steps * 1e3, ph.integrate / steps * 1e3, ph.health / steps * 1e3);
+                  variant.c_str(), n, dx, r, t.particle_steps_per_s(), t.neighbours_per_particle(), t.bytes_per_particle(),
+                  ph.neighbours * 1e3, ph.rates * 1e3, ph.integrate * 1e3, ph.health * 1e3);
       std::fflush(stdout);
     }
 }
