@@ -44,3 +44,24 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   set_tests_properties(benchmark_scaling_bad_physics PROPERTIES LABELS "benchmark"
                        PASS_REGULAR_EXPRESSION "error: --physics must be a list of single_phase, two_phase, two_phase_full, got 'three_phase'")
 endif()
+
+# The same 3D benchmark with the plain neighbour loop (no batched visits), for A/B on a GPU.
+add_executable(dam_break_3d_benchmark_unbatched)
+twophase_sph_target_sources(dam_break_3d_benchmark_unbatched dam_break_3d/dam_break_3d_benchmark.cpp)
+target_compile_definitions(dam_break_3d_benchmark_unbatched PRIVATE TWOPHASE_SPH_NEIGHBOUR_BATCH=0)
+target_link_libraries(dam_break_3d_benchmark_unbatched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+                      twophase_sph_warnings)
+
+# Measured ceilings (stream, cached gather, FP32 multiply-add) that benchmarks/roofline/roofline.py reads.
+add_executable(ceilings_benchmark)
+twophase_sph_target_sources(ceilings_benchmark ceilings/ceilings_benchmark.cpp)
+target_link_libraries(ceilings_benchmark PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME benchmark_ceilings_smoke
+           COMMAND ceilings_benchmark --stream-mb 8 --fma-chain 64 --repeats 1
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/ceilings_smoke.csv)
+  set_tests_properties(benchmark_ceilings_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  add_test(NAME benchmark_ceilings_bad_input COMMAND ceilings_benchmark --stream-mb 0)
+  set_tests_properties(benchmark_ceilings_bad_input PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "error: --stream-mb must be in")
+endif()

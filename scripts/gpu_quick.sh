@@ -8,7 +8,8 @@ out=${1:-build/gpu-out}; shift || true
 targets=${*:-core_test_particle_set neighbours_test_cell_list kernels_test_wendland_c2 validation_test_restart validation_test_dam_break_2d}
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
-cmake -S . -B build/gpu -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
+gen=(); command -v ninja >/dev/null && gen=(-G Ninja)  # Ninja builds named targets in parallel
+cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_ENABLE_TESTS=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON \
   > "$out/configure.log" 2>&1 || { tail -30 "$out/configure.log"; exit 1; }
 cmake --build build/gpu -j"$(nproc)" --target $targets neighbour_benchmark > "$out/build.log" 2>&1 \
