@@ -45,11 +45,11 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                        PASS_REGULAR_EXPRESSION "error: --physics must be a list of single_phase, two_phase, two_phase_full, got 'three_phase'")
 endif()
 
-# The same 3D benchmark with the plain neighbour loop (no batched visits), for A/B on a GPU.
-add_executable(dam_break_3d_benchmark_unbatched)
-twophase_sph_target_sources(dam_break_3d_benchmark_unbatched dam_break_3d/dam_break_3d_benchmark.cpp)
-target_compile_definitions(dam_break_3d_benchmark_unbatched PRIVATE TWOPHASE_SPH_NEIGHBOUR_BATCH=0)
-target_link_libraries(dam_break_3d_benchmark_unbatched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+# The same 3D benchmark with batched neighbour visits (8 per thread), for A/B on a GPU.
+add_executable(dam_break_3d_benchmark_batched)
+twophase_sph_target_sources(dam_break_3d_benchmark_batched dam_break_3d/dam_break_3d_benchmark.cpp)
+target_compile_definitions(dam_break_3d_benchmark_batched PRIVATE TWOPHASE_SPH_NEIGHBOUR_BATCH=8)
+target_link_libraries(dam_break_3d_benchmark_batched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
                       twophase_sph_warnings)
 
 # Measured ceilings (stream, cached gather, FP32 multiply-add) that benchmarks/roofline/roofline.py reads.

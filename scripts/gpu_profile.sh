@@ -3,7 +3,7 @@
 # loop, and an Nsight Compute profile of the rates kernels.
 #   scripts/gpu_profile.sh OUT_DIR [budget_s]      (carry .deps, staged by scripts/stage_deps.sh)
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
-# physics suffixed _unbatched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=0 build), ncu_rates.csv (one
+# physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
 # rates launch of each physics: speed of light, occupancy, launch statistics, warp states) and
 # roofline.md (benchmarks/roofline/roofline.py on the two CSVs, when python3 is there).
 set -uo pipefail
@@ -17,18 +17,18 @@ gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=OFF \
   -DTWOPHASE_SPH_ENABLE_EXAMPLES=OFF -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
-cmake --build build/gpu -j"$(nproc)" --target ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_unbatched \
+cmake --build build/gpu -j"$(nproc)" --target ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched \
   > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
 echo "== built in $(( $(date +%s) - start )) s"
 bin=build/gpu/benchmarks
 timeout 60 $bin/ceilings_benchmark --out "$out/ceilings.csv"
 rm -f /tmp/thr_*.csv
-for exe in dam_break_3d_benchmark dam_break_3d_benchmark_unbatched; do
+for exe in dam_break_3d_benchmark dam_break_3d_benchmark_batched; do
   for v in "base 0" "two_phase 0.1" "two_phase_full 0.1"; do set -- $v
     [ "$(left)" -lt 120 ] && break
     timeout 90 $bin/$exe --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 \
       --out /tmp/thr_${exe}_$1.csv 2>&1 | grep -v "^wrote"
-    [ "$exe" = dam_break_3d_benchmark_unbatched ] && sed -i "2,\$ s/,$1,/,$1_unbatched,/" /tmp/thr_${exe}_$1.csv
+    [ "$exe" = dam_break_3d_benchmark_batched ] && sed -i "2,\$ s/,$1,/,$1_batched,/" /tmp/thr_${exe}_$1.csv
   done
 done
 { head -1 -q /tmp/thr_*.csv | head -1; tail -q -n +2 /tmp/thr_*.csv; } > "$out/throughput.csv"

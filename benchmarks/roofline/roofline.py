@@ -72,7 +72,7 @@ def ceilings(path):
 
 def analyse(r, ceil):
     physics = r["physics"]
-    key = physics.removesuffix("_unbatched")  # the same pair loop without batched visits
+    key = physics.removesuffix("_batched")  # the same pair loop with batched visits
     if key not in PAIR_COST:
         return None
     flops_nb, bytes_nb, stress_flops, stress_bytes = PAIR_COST[key]

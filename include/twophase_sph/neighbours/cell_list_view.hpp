@@ -11,8 +11,8 @@
 /// **Batched visits.** Only about one candidate in 3 (2D) to 6 (3D) of the 3^Dim cells is a
 /// neighbour. On a GPU the 32 threads of a warp test their candidates in lock step, so if the pair
 /// work ran at each hit, nearly every step would have some thread with a hit and the warp would
-/// pay the pair work once per *candidate*, not per neighbour. for_each_neighbour therefore first
-/// collects up to TWOPHASE_SPH_NEIGHBOUR_BATCH hits per thread (index, r_ab and r²), and runs the
+/// pay the pair work once per *candidate*, not per neighbour. With TWOPHASE_SPH_NEIGHBOUR_BATCH > 0,
+/// for_each_neighbour first collects up to TWOPHASE_SPH_NEIGHBOUR_BATCH hits per thread (index, r_ab and r²), and runs the
 /// pair work on the collected hits when any thread of the warp has a full batch (a warp vote),
 /// and at the end. The hits are visited in candidate order either way, so sums are bit-identical
 /// to the unbatched loop. TWOPHASE_SPH_NEIGHBOUR_BATCH sets the batch (0: the plain loop).
@@ -25,14 +25,11 @@
 #include <cstdint>
 
 /// Neighbours collected per thread before the pair work runs (0: no batching). See the file
-/// comment. Default: 8 in the GPU pass; 0 on CPUs, which have no lock-step threads to gain from it
-/// (measured 0-10 % slower there with batches, benchmarks/NOTES.md).
+/// comment. Default 0 until the batched loop has been measured and validated on a GPU
+/// (benchmarks/NOTES.md); the benchmark target dam_break_3d_benchmark_batched builds it with 8.
+/// On CPUs, which have no lock-step threads, batches cost 0-10 %.
 #ifndef TWOPHASE_SPH_NEIGHBOUR_BATCH
-#if TWOPHASE_SPH_DEVICE_PASS
-#define TWOPHASE_SPH_NEIGHBOUR_BATCH 8
-#else
 #define TWOPHASE_SPH_NEIGHBOUR_BATCH 0
-#endif
 #endif
 
 namespace twophase_sph::neighbours {
