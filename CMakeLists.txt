@@ -99,6 +99,8 @@ endif()
 if(TWOPHASE_SPH_ENABLE_TESTS OR TWOPHASE_SPH_ENABLE_EXAMPLES OR TWOPHASE_SPH_ENABLE_BENCHMARKS)
   # Optional HDF5 snapshots/checkpoints (io/hdf5_file.hpp ...): target twophase_sph_hdf5 if found.
   include(cmake/twophase_sph_hdf5.cmake)
+  # Optional MPI domain decomposition (twophase_sph/mpi/): target twophase_sph_mpi if found.
+  include(cmake/twophase_sph_mpi.cmake)
 endif()
 
 if(TWOPHASE_SPH_ENABLE_TESTS)

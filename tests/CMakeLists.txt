@@ -71,6 +71,9 @@ endforeach()
 # --- header self-containment: every public header compiles on its own -------------------------
 file(GLOB_RECURSE _headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/twophase_sph/*.hpp)
+if(NOT TWOPHASE_SPH_HAVE_MPI)
+  list(FILTER _headers EXCLUDE REGEX "^twophase_sph/mpi/")
+endif()
 set(_hsc_sources)
 foreach(h IN LISTS _headers)
   string(MAKE_C_IDENTIFIER ${h} id)
@@ -83,6 +86,9 @@ twophase_sph_target_sources(headers_self_contained ${_hsc_sources})
 target_link_libraries(headers_self_contained PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
 if(TARGET twophase_sph_hdf5)
   target_link_libraries(headers_self_contained PRIVATE twophase_sph_hdf5)
+endif()
+if(TARGET twophase_sph_mpi)
+  target_link_libraries(headers_self_contained PRIVATE twophase_sph_mpi)
 endif()
 
 # --- HDF5 snapshots, XDMF and checkpoints (read back with h5py and, if present, ParaView) ------
@@ -118,3 +124,35 @@ foreach(src IN LISTS _validation)
     set_tests_properties(${target}_full PROPERTIES LABELS "full" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   endif()
 endforeach()
+
+# --- MPI: decomposed runs on 1, 2, 3 and 4 host ranks against the single-process run ---------
+# Each tests/mpi/test_*.cpp is one executable run under mpiexec with every rank count (label
+# `mpi`; oversubscribed, one OpenMP thread per rank). Root may run mpiexec in containers.
+if(TWOPHASE_SPH_HAVE_MPI)
+  # a Catch2 main that initialises MPI (plain C++, never nvcc)
+  add_library(twophase_sph_mpi_catch_main STATIC support/mpi_catch_main.cpp)
+  target_compile_features(twophase_sph_mpi_catch_main PUBLIC cxx_std_20)
+  target_include_directories(twophase_sph_mpi_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(twophase_sph_mpi_catch_main PUBLIC twophase_sph_mpi)
+  if(_catch_v2_dir)
+    target_include_directories(twophase_sph_mpi_catch_main SYSTEM PUBLIC ${_catch_v2_dir})
+  else()
+    target_link_libraries(twophase_sph_mpi_catch_main PUBLIC Catch2::Catch2)
+    target_compile_definitions(twophase_sph_mpi_catch_main PUBLIC TWOPHASE_SPH_CATCH2_V3)
+  endif()
+  file(GLOB _mpi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
+  foreach(src IN LISTS _mpi_tests)
+    get_filename_component(name ${src} NAME_WE)
+    set(target mpi_${name})
+    add_executable(${target})
+    twophase_sph_target_sources(${target} ${src})
+    target_link_libraries(${target} PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_mpi_catch_main
+                          twophase_sph_warnings)
+    foreach(ranks 1 2 3 4)
+      add_test(NAME ${target}_np${ranks}
+               COMMAND ${TWOPHASE_SPH_MPIEXEC} -np ${ranks} --oversubscribe $<TARGET_FILE:${target}>)
+      set_tests_properties(${target}_np${ranks} PROPERTIES LABELS "mpi" PROCESSORS ${ranks}
+        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    endforeach()
+  endforeach()
+endif()

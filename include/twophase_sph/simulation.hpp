@@ -7,6 +7,7 @@
 #include "twophase_sph/closures/tait.hpp"
 #include "twophase_sph/core/execution.hpp"
 #include "twophase_sph/core/particle_set.hpp"
+#include "twophase_sph/core/rank_link.hpp"
 #include "twophase_sph/integrators/time_step.hpp"
 #include "twophase_sph/neighbours/cell_list.hpp"
 #include "twophase_sph/operators/sps_stress.hpp"
@@ -62,6 +63,10 @@ struct simulation_parameters {
   Real cfl = Real(0.2);        ///< Courant factor of the adaptive step [0.2]
   Real fixed_dt = Real(0);     ///< > 0: use this Δt instead of the adaptive one
   int filter_period = 30;      ///< steps between density filters (if the physics has one)
+  /// Sort the particles of each cell by id (neighbours::cell_list::order_ties_by_id): results
+  /// then do not depend on the history of the memory order, so a decomposed run equals the
+  /// single-process run bit for bit [false: the cheaper 32-bit sort].
+  bool order_ties_by_id = false;
 
   void validate() const {
     auto bad = [](const std::string& what) { throw std::invalid_argument("twophase_sph: parameter " + what); };
@@ -96,8 +101,16 @@ class simulation {
   using parameters = simulation_parameters<Dim, Real, Physics>;
 
   simulation(const scenes::scene<Dim, Real>& s, const parameters& p)
-      : prm_(validated(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
-        eos_(p.eos), dx_(s.dx) {
+      : simulation(initial_state(s, p), s, p, Real(0), 0, Real(0)) {}
+
+  /// The particles of scene `s` at t = 0 as this simulation sets them up (hydrostatic density
+  /// below s.surface_level, mass ρ0 dx^Dim, id = index in the scene), on the host.
+  /// \param part_of_scene true when `s` is a part of a scene validated as a whole (a rank's
+  ///        slab, which may hold no fluid): only the parameters are validated then.
+  static host_set initial_state(const scenes::scene<Dim, Real>& s, const parameters& p, bool part_of_scene = false) {
+    if (part_of_scene) p.validate();
+    else validated(s, p);
+    const closures::tait<Real> eos(p.eos);
     const int n = s.size();
     host_set host(n);
     const Real g = std::sqrt(norm2<Dim, Real>(s.gravity));
@@ -107,7 +120,7 @@ class simulation {
         host.template component<fields::velocity>(d)[i] = s.velocity[i][d];
       }
       const Real depth = std::max(Real(0), s.surface_level - s.position[i][Dim - 1]);
-      host.template component<fields::density>()[i] = eos_.density(p.eos.rho0 * g * depth);
+      host.template component<fields::density>()[i] = eos.density(p.eos.rho0 * g * depth);
       host.template component<fields::mass>()[i] = p.eos.rho0 * std::pow(s.dx, Real(Dim));
       host.template component<fields::kind>()[i] = s.kind[i];
       host.template component<fields::id>()[i] = std::uint32_t(i);
@@ -123,8 +136,7 @@ class simulation {
         throw std::invalid_argument(
             "twophase_sph: this viscosity needs the wall geometry of the scene (scene::measure_walls_against)");
     }
-    particles_.assign(host);
-    prepare();
+    return host;
   }
 
   /// Restarts from a saved state (see checkpoints in io/): time, step and every field.
@@ -132,9 +144,17 @@ class simulation {
              Real last_dt)
       : prm_(validated(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
         eos_(p.eos), dx_(s.dx), time_(time), step_(step), dt_(last_dt) {
+    cells_.order_ties_by_id(prm_.order_ties_by_id);
     particles_.assign(state);
     prepare();
   }
+
+  using link_type = rank_link<set_type>;
+  /// Makes this simulation one rank of a decomposed run (mpi/distributed_simulation.hpp does
+  /// this); nullptr detaches. The link must outlive the simulation's use of it.
+  void attach(link_type* link) { link_ = link; }
+  /// 1 per ghost particle (device memory when Space is memory::device), or nullptr.
+  const std::uint8_t* ghost_flags() const { return link_ ? link_->ghosts() : nullptr; }
 
   /// One full step: F^n (sets Δt), predictor, F^{n+½}, corrector, filter, health check.
   void step() {
@@ -162,7 +182,10 @@ class simulation {
       mark(phase_.filter);
     }
     // runaway: density beyond a factor 2 of ρ0, or speed above the numerical sound speed
-    check_health(Space::policy(scratch_), particles_, box_, step_, time_, Real(0.5) * eos_.prm.rho0, Real(2) * eos_.prm.rho0, eos_.prm.c0);
+    check_on_every_rank(link_, step_, double(time_), [&] {
+      check_health(Space::policy(scratch_), particles_, box_, step_, time_, Real(0.5) * eos_.prm.rho0,
+                   Real(2) * eos_.prm.rho0, eos_.prm.c0, ghost_flags());
+    });
     mark(phase_.health);
   }
 
@@ -209,7 +232,7 @@ class simulation {
   /// Fluid mass, kinetic energy, front position, largest speed (thrust reductions).
   fluid_observables<Real> observe() const {
     auto v = const_cast<set_type&>(particles_).view();
-    return reduce_observables<Real>(Space::policy(scratch_), v, particles_.size());
+    return reduce_observables<Real>(Space::policy(scratch_), v, particles_.size(), ghost_flags());
   }
   /// Device bytes held: fields + reorder scratch + cell list.
   std::size_t memory_bytes() const { return particles_.memory_bytes() + cells_.memory_bytes(); }
@@ -236,14 +259,18 @@ class simulation {
   }
 
   void rebuild() {
-    try {
-      cells_.build(particles_, box_, kernel_.support_radius());
-    } catch (const std::runtime_error& e) {
-      std::ostringstream os;
-      os << "twophase_sph: run stopped at step " << step_ + 1 << " (during its force evaluations), time " << time_
-         << " s: " << e.what() << "; the last snapshot written before this step is the last good one";
-      throw blow_up_error(os.str());
-    }
+    if (link_) link_->exchange(particles_);
+    check_on_every_rank(link_, step_ + 1, double(time_), [&] {
+      try {
+        cells_.build(particles_, box_, kernel_.support_radius());
+      } catch (const std::runtime_error& e) {
+        std::ostringstream os;
+        os << "twophase_sph: run stopped at step " << step_ + 1 << " (during its force evaluations), time " << time_
+           << " s: " << e.what() << "; the last snapshot written before this step is the last good one";
+        throw blow_up_error(os.str());
+      }
+    });
+    if (link_) link_->follow(cells_.permutation());
   }
 
   /// Adds the wall time since the last mark to `slot` (when phase timing is on).
@@ -277,7 +304,13 @@ class simulation {
 
   Real next_dt() {
     if (prm_.fixed_dt > Real(0)) return prm_.fixed_dt;
-    const auto lim = integrators::reduce_step_limits<Real>(Space::policy(scratch_), particles_.view(), particles_.size());
+    auto lim = integrators::reduce_step_limits<Real>(Space::policy(scratch_), particles_.view(), particles_.size(),
+                                                     ghost_flags());
+    if (link_) {
+      double m[3] = {double(lim.acc2), double(lim.speed2), double(lim.rho_max)};
+      link_->max_all(m, 3);
+      lim = {Real(m[0]), Real(m[1]), Real(m[2])};
+    }
     const Real h = kernel_.h();
     Real dt = h / (eos_.sound_speed(std::max(lim.rho_max, eos_.prm.rho0)) + std::sqrt(lim.speed2));
     if (lim.acc2 > Real(0)) dt = std::min(dt, std::sqrt(h / std::sqrt(lim.acc2)));
@@ -307,6 +340,7 @@ class simulation {
   phase_times phase_{};
   std::chrono::steady_clock::time_point last_mark_{};
   set_type particles_;
+  link_type* link_ = nullptr;  // set when this simulation is one rank of a decomposed run
   mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
   neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
 };

@@ -33,8 +33,10 @@ struct health_flags {
   View v;
   neighbours::domain<View::dim, Real> box;
   Real rho_min, rho_max, speed_max;
+  const std::uint8_t* skip = nullptr;  ///< 1 = not checked (ghosts of a decomposed run); may be null
   TWOPHASE_SPH_HOST_DEVICE int operator()(int i) const {
     constexpr int Dim = View::dim;
+    if (skip != nullptr && skip[i] != 0) return 0;
     int f = 0;
     const auto x = load<fields::position>(v, i);
     const auto u = load<fields::velocity>(v, i);
@@ -64,12 +66,13 @@ struct bit_or {
 
 /// Throws blow_up_error naming the first unhealthy particle: a non-finite position or velocity,
 /// a speed above speed_max (weakly-compressible SPH needs |u| well below the sound speed), a
-/// density outside (rho_min, rho_max), or a position outside the domain.
+/// density outside (rho_min, rho_max), or a position outside the domain. Particles flagged in
+/// `skip` (when not null) are not checked.
 template <class Policy, class Set, int Dim, class Real>
 void check_health(const Policy& policy, Set& particles, const neighbours::domain<Dim, Real>& box, long step, Real time, Real rho_min,
-                  Real rho_max, Real speed_max) {
+                  Real rho_max, Real speed_max, const std::uint8_t* skip = nullptr) {
   using view_t = typename Set::view_type;
-  const detail::health_flags<view_t, Real> flags{particles.view(), box, rho_min, rho_max, speed_max};
+  const detail::health_flags<view_t, Real> flags{particles.view(), box, rho_min, rho_max, speed_max, skip};
   const thrust::counting_iterator<int> first(0), last(particles.size());
   const int all = thrust::transform_reduce(policy, first, last, flags, 0, detail::bit_or{});
   if (all == 0) return;
@@ -113,9 +116,11 @@ namespace detail {
 template <class View, class Real>
 struct particle_observables {
   View v;
+  const std::uint8_t* skip = nullptr;
   TWOPHASE_SPH_HOST_DEVICE fluid_observables<Real> operator()(int i) const {
     constexpr int Dim = View::dim;
     fluid_observables<Real> o;
+    if (skip != nullptr && skip[i] != 0) return o;
     if (load<fields::kind>(v, i) != std::uint8_t(fields::particle_kind::fluid)) return o;
     const Real m = load<fields::mass>(v, i);
     const auto x = load<fields::position>(v, i);
@@ -146,9 +151,10 @@ struct combine_observables {
 }  // namespace detail
 
 template <class Real, class Policy, class View>
-fluid_observables<Real> reduce_observables(const Policy& policy, const View& v, int n) {
+fluid_observables<Real> reduce_observables(const Policy& policy, const View& v, int n,
+                                          const std::uint8_t* skip = nullptr) {
   return thrust::transform_reduce(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                                  detail::particle_observables<View, Real>{v}, fluid_observables<Real>{},
+                                  detail::particle_observables<View, Real>{v, skip}, fluid_observables<Real>{},
                                   detail::combine_observables<Real>{});
 }
 

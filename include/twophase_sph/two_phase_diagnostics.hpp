@@ -31,8 +31,10 @@ struct two_phase_health_flags {
   View v;
   neighbours::domain<View::dim, Real> box;
   Real rho_min, rho_max, speed_max, alpha_tol;
+  const std::uint8_t* skip = nullptr;  ///< 1 = not checked (ghosts of a decomposed run); may be null
   TWOPHASE_SPH_HOST_DEVICE int operator()(int i) const {
     constexpr int Dim = View::dim;
+    if (skip != nullptr && skip[i] != 0) return 0;
     int f = 0;
     const auto x = load<fields::position>(v, i);
     const auto u = load<fields::velocity>(v, i);
@@ -59,10 +61,10 @@ struct two_phase_health_flags {
 /// Throws blow_up_error naming the first unhealthy particle (see the file comment).
 template <class Policy, class Set, int Dim, class Real>
 void check_two_phase_health(const Policy& policy, Set& particles, const neighbours::domain<Dim, Real>& box, long step, Real time,
-                            Real rho_min, Real rho_max, Real speed_max) {
+                            Real rho_min, Real rho_max, Real speed_max, const std::uint8_t* skip = nullptr) {
   using view_t = typename Set::view_type;
   const detail::two_phase_health_flags<view_t, Real> flags{particles.view(), box, rho_min, rho_max, speed_max,
-                                                           Real(1e-6)};
+                                                           Real(1e-6), skip};
   const thrust::counting_iterator<int> first(0), last(particles.size());
   const int all = thrust::transform_reduce(policy, first, last, flags, 0, detail::bit_or{});
   if (all == 0) return;
@@ -112,9 +114,11 @@ template <class View, class Real>
 struct particle_two_phase_observables {
   View v;
   Real rho_s;
+  const std::uint8_t* skip = nullptr;
   TWOPHASE_SPH_HOST_DEVICE two_phase_observables operator()(int i) const {
     constexpr int Dim = View::dim;
     two_phase_observables o;
+    if (skip != nullptr && skip[i] != 0) return o;
     if (load<fields::kind>(v, i) != std::uint8_t(fields::particle_kind::fluid)) return o;
     const double m = load<fields::mass>(v, i), vs = load<fields::sediment_volume>(v, i);
     const double uf2 = norm2<Dim, Real>(load<fields::velocity>(v, i));
@@ -152,9 +156,10 @@ struct combine_two_phase_observables {
 }  // namespace detail
 
 template <class Real, class Policy, class View>
-two_phase_observables reduce_two_phase_observables(const Policy& policy, const View& v, int n, Real rho_s) {
+two_phase_observables reduce_two_phase_observables(const Policy& policy, const View& v, int n, Real rho_s,
+                                                   const std::uint8_t* skip = nullptr) {
   return thrust::transform_reduce(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                                  detail::particle_two_phase_observables<View, Real>{v, rho_s},
+                                  detail::particle_two_phase_observables<View, Real>{v, rho_s, skip},
                                   two_phase_observables{}, detail::combine_two_phase_observables{});
 }
 

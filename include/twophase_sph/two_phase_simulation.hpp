@@ -57,6 +57,9 @@ struct two_phase_parameters {
   /// the 1-D settling column holds x (bit 0), because a dense suspension over clear water is
   /// Rayleigh–Taylor unstable in 2-D, an instability the 1-D analytical solution excludes. [0]
   unsigned held_axes = 0;
+  /// Sort the particles of each cell by id, so that a decomposed run equals the single-process
+  /// run bit for bit (see simulation_parameters::order_ties_by_id) [false]
+  bool order_ties_by_id = false;
 
   void validate() const {
     auto bad = [](const std::string& what) { throw std::invalid_argument("twophase_sph: parameter " + what); };
@@ -91,7 +94,9 @@ template <class View, class Real, bool HasStress>
 struct particle_two_phase_step_limits {
   View v;
   closures::mixture_tait<Real> eos;
+  const std::uint8_t* skip = nullptr;
   TWOPHASE_SPH_HOST_DEVICE two_phase_step_limits<Real> operator()(int i) const {
+    if (skip != nullptr && skip[i] != 0) return {};
     if (load<fields::kind>(v, i) != std::uint8_t(fields::particle_kind::fluid)) return {};
     constexpr int Dim = View::dim;
     const Real af = norm2<Dim, Real>(load<fields::acceleration>(v, i));
@@ -124,8 +129,15 @@ class simulation<Dim, Real, Physics, Space, true> {
   static constexpr bool has_stress_pass = Physics::has_stress_pass;
 
   simulation(const scenes::scene<Dim, Real>& s, const parameters& p)
-      : prm_(synced(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
-        eos_(p.eos), dx_(s.dx) {
+      : simulation(initial_state(s, p), s, p, Real(0), 0, Real(0)) {}
+
+  /// The particles of scene `s` at t = 0 as this simulation sets them up (mixture EOS density
+  /// from the hydrostatic or the scene's pressure, id = index in the scene), on the host.
+  /// \param part_of_scene true when `s` is a part of a scene validated as a whole (a rank's
+  ///        slab, which may hold no fluid): only the parameters are validated then.
+  static host_set initial_state(const scenes::scene<Dim, Real>& s, const parameters& p, bool part_of_scene = false) {
+    const parameters prm = synced(s, p, !part_of_scene);
+    const closures::mixture_tait<Real> eos(prm.eos);
     const int n = s.size();
     host_set host(n);
     const Real g = std::sqrt(norm2<Dim, Real>(s.gravity));
@@ -139,9 +151,9 @@ class simulation<Dim, Real, Physics, Space, true> {
       const bool wall = s.kind[i] != std::uint8_t(fields::particle_kind::fluid);
       const double alpha = s.sediment_fraction.empty() ? 0.0 : double(s.sediment_fraction[i]);
       const double depth = std::max(0.0, double(s.surface_level) - double(s.position[i][Dim - 1]));
-      const double p0 = s.pressure.empty() ? double(prm_.eos.rho_f0) * g * depth : double(s.pressure[i]);
-      double q = eos_.water_partial_density(p0, alpha);
-      if (wall) q = std::max(q, double(prm_.eos.rho_f0));
+      const double p0 = s.pressure.empty() ? double(prm.eos.rho_f0) * g * depth : double(s.pressure[i]);
+      double q = eos.water_partial_density(p0, alpha);
+      if (wall) q = std::max(q, double(prm.eos.rho_f0));
       const Real mass = Real(q * cell);
       host.template component<fields::density>()[i] = Real(q);
       host.template component<fields::mass>()[i] = mass;
@@ -161,8 +173,7 @@ class simulation<Dim, Real, Physics, Space, true> {
         throw std::invalid_argument(
             "twophase_sph: this viscosity needs the wall geometry of the scene (scene::measure_walls_against)");
     }
-    particles_.assign(host);
-    prepare();
+    return host;
   }
 
   /// Restarts from a saved state (see checkpoints in io/): time, step and every field.
@@ -170,9 +181,17 @@ class simulation<Dim, Real, Physics, Space, true> {
              Real last_dt)
       : prm_(synced(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
         eos_(p.eos), dx_(s.dx), time_(time), step_(step), dt_(last_dt) {
+    cells_.order_ties_by_id(prm_.order_ties_by_id);
     particles_.assign(state);
     prepare();
   }
+
+  using link_type = rank_link<set_type>;
+  /// Makes this simulation one rank of a decomposed run (mpi/distributed_simulation.hpp does
+  /// this); nullptr detaches. The link must outlive the simulation's use of it.
+  void attach(link_type* link) { link_ = link; }
+  /// 1 per ghost particle (device memory when Space is memory::device), or nullptr.
+  const std::uint8_t* ghost_flags() const { return link_ ? link_->ghosts() : nullptr; }
 
   /// One full step: F^n (sets Δt), predictor, F^{n+½}, corrector, filter, health check.
   void step() {
@@ -200,8 +219,10 @@ class simulation<Dim, Real, Physics, Space, true> {
       if (step_ % prm_.filter_period == 0) apply_shepard();
       mark(phase_.filter);
     }
-    check_two_phase_health(Space::policy(scratch_), particles_, box_, step_, time_, Real(0.5) * prm_.eos.rho_f0, Real(2) * prm_.eos.rho_f0,
-                           prm_.eos.c0);
+    check_on_every_rank(link_, step_, double(time_), [&] {
+      check_two_phase_health(Space::policy(scratch_), particles_, box_, step_, time_, Real(0.5) * prm_.eos.rho_f0,
+                             Real(2) * prm_.eos.rho_f0, prm_.eos.c0, ghost_flags());
+    });
     mark(phase_.health);
   }
 
@@ -245,15 +266,16 @@ class simulation<Dim, Real, Physics, Space, true> {
   /// Water mass, sediment volume Σ V_s, volume, energy, extremes (double sums).
   two_phase_observables observe() const {
     auto v = const_cast<set_type&>(particles_).view();
-    return reduce_two_phase_observables<Real>(Space::policy(scratch_), v, particles_.size(), prm_.rho_s);
+    return reduce_two_phase_observables<Real>(Space::policy(scratch_), v, particles_.size(), prm_.rho_s,
+                                              ghost_flags());
   }
   std::size_t memory_bytes() const { return particles_.memory_bytes() + cells_.memory_bytes(); }
 
  private:
   using view_type = typename set_type::view_type;
 
-  static parameters synced(const scenes::scene<Dim, Real>& s, const parameters& p) {
-    s.validate();
+  static parameters synced(const scenes::scene<Dim, Real>& s, const parameters& p, bool check_scene = true) {
+    if (check_scene) s.validate();
     p.validate();
     parameters q = p;
     q.drag.rho_s = p.rho_s;
@@ -279,14 +301,18 @@ class simulation<Dim, Real, Physics, Space, true> {
   }
 
   void rebuild() {
-    try {
-      cells_.build(particles_, box_, kernel_.support_radius());
-    } catch (const std::runtime_error& e) {
-      std::ostringstream os;
-      os << "twophase_sph: run stopped at step " << step_ + 1 << " (during its force evaluations), time " << time_
-         << " s: " << e.what() << "; the last snapshot written before this step is the last good one";
-      throw blow_up_error(os.str());
-    }
+    if (link_) link_->exchange(particles_);
+    check_on_every_rank(link_, step_ + 1, double(time_), [&] {
+      try {
+        cells_.build(particles_, box_, kernel_.support_radius());
+      } catch (const std::runtime_error& e) {
+        std::ostringstream os;
+        os << "twophase_sph: run stopped at step " << step_ + 1 << " (during its force evaluations), time " << time_
+           << " s: " << e.what() << "; the last snapshot written before this step is the last good one";
+        throw blow_up_error(os.str());
+      }
+    });
+    if (link_) link_->follow(cells_.permutation());
   }
 
   void mark(double& slot) {
@@ -318,10 +344,15 @@ class simulation<Dim, Real, Physics, Space, true> {
 
   Real next_dt() {
     if (prm_.fixed_dt > Real(0)) return prm_.fixed_dt;
-    const auto lim = thrust::transform_reduce(
+    auto lim = thrust::transform_reduce(
         Space::policy(scratch_), thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(particles_.size()),
-        detail::particle_two_phase_step_limits<view_type, Real, has_stress_pass>{particles_.view(), eos_},
+        detail::particle_two_phase_step_limits<view_type, Real, has_stress_pass>{particles_.view(), eos_, ghost_flags()},
         detail::two_phase_step_limits<Real>{}, detail::combine_two_phase_step_limits<Real>{});
+    if (link_) {
+      double m[4] = {double(lim.acc2), double(lim.speed2), double(lim.c_max), double(lim.nu_max)};
+      link_->max_all(m, 4);
+      lim = {Real(m[0]), Real(m[1]), Real(m[2]), Real(m[3])};
+    }
     const Real h = kernel_.h();
     Real dt = h / (std::max(lim.c_max, prm_.eos.c0) + std::sqrt(lim.speed2));
     if (lim.acc2 > Real(0)) dt = std::min(dt, std::sqrt(h / std::sqrt(lim.acc2)));
@@ -353,6 +384,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   phase_times phase_{};
   std::chrono::steady_clock::time_point last_mark_{};
   set_type particles_;
+  link_type* link_ = nullptr;  // set when this simulation is one rank of a decomposed run
   mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
   neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
 };

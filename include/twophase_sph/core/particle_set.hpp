@@ -99,6 +99,33 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
     (copy_field<Tags>(other), ...);
   }
 
+  /// A new set holding particles `indices[0], indices[1], …` of this one (every field gathered).
+  /// \param indices a vector in this set's space of indices in 0..size()-1 (repeats allowed).
+  particle_set select(const vector_type<std::uint32_t>& indices) const {
+    particle_set out(static_cast<int>(indices.size()));
+    (select_field<Tags>(out, indices), ...);
+    return out;
+  }
+
+  /// Appends every particle of `other` (same fields, any memory space) after this set's particles.
+  template <class OtherSpace>
+  void append(const particle_set<Dim, Real, fields, OtherSpace>& other) {
+    const int n0 = size_;
+    resize(n0 + other.size());
+    (append_field<Tags>(other, n0), ...);
+  }
+
+  /// Calls `f(vector)` for the storage vector of every component of every field, in field-list
+  /// order (component 0 first): what a serialiser needs to visit every byte a particle owns.
+  template <class F>
+  void for_each_component(F&& f) {
+    (for_each_component_of<Tags>(f), ...);
+  }
+  template <class F>
+  void for_each_component(F&& f) const {
+    (for_each_component_of<Tags>(f), ...);
+  }
+
   /// Bytes held by the field storage and the reorder scratch buffer.
   std::size_t memory_bytes() const {
     std::size_t b = scratch_.capacity() * sizeof(std::uint64_t);
@@ -156,6 +183,28 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
       const auto& src = other.template component<Tag>(c);
       thrust::copy(src.begin(), src.end(), component<Tag>(c).begin());
     }
+  }
+  template <class Tag>
+  void select_field(particle_set& out, const vector_type<std::uint32_t>& indices) const {
+    auto& dst = std::get<index_of<Tag>>(out.storage_);
+    const auto& src = std::get<index_of<Tag>>(storage_);
+    for (int c = 0; c < extent_v<Tag, Dim>; ++c)
+      thrust::gather(Space::policy(), indices.begin(), indices.end(), src[c].begin(), dst[c].begin());
+  }
+  template <class Tag, class Other>
+  void append_field(const Other& other, int offset) {
+    for (int c = 0; c < extent_v<Tag, Dim>; ++c) {
+      const auto& src = other.template component<Tag>(c);
+      thrust::copy(src.begin(), src.end(), component<Tag>(c).begin() + offset);
+    }
+  }
+  template <class Tag, class F>
+  void for_each_component_of(F& f) {
+    for (auto& v : std::get<index_of<Tag>>(storage_)) f(v);
+  }
+  template <class Tag, class F>
+  void for_each_component_of(F& f) const {
+    for (const auto& v : std::get<index_of<Tag>>(storage_)) f(v);
   }
   template <class Tag>
   std::size_t field_bytes() const {

@@ -31,7 +31,9 @@ struct combine_step_limits {
 template <class View, class Real>
 struct particle_step_limits {
   View v;
+  const std::uint8_t* skip = nullptr;  ///< 1 = leave out (ghosts of a decomposed run); may be null
   TWOPHASE_SPH_HOST_DEVICE step_limits<Real> operator()(int i) const {
+    if (skip != nullptr && skip[i] != 0) return {};
     if (load<fields::kind>(v, i) != std::uint8_t(fields::particle_kind::fluid)) return {};
     constexpr int Dim = View::dim;
     return {norm2<Dim, Real>(load<fields::acceleration>(v, i)), norm2<Dim, Real>(load<fields::velocity>(v, i)),
@@ -39,11 +41,12 @@ struct particle_step_limits {
   }
 };
 
-/// Reduces the step limits of every fluid particle of view v (size n) with policy.
+/// Reduces the step limits of every fluid particle of view v (size n) with policy, leaving out
+/// the particles flagged in `skip` (when not null).
 template <class Real, class Policy, class View>
-step_limits<Real> reduce_step_limits(const Policy& policy, const View& v, int n) {
+step_limits<Real> reduce_step_limits(const Policy& policy, const View& v, int n, const std::uint8_t* skip = nullptr) {
   return thrust::transform_reduce(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                                  particle_step_limits<View, Real>{v}, step_limits<Real>{},
+                                  particle_step_limits<View, Real>{v, skip}, step_limits<Real>{},
                                   combine_step_limits<Real>{});
 }
 

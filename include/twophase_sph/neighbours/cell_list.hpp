@@ -17,6 +17,7 @@
 #include <thrust/iterator/counting_iterator.h>
 #include <thrust/sequence.h>
 #include <thrust/sort.h>
+#include <thrust/transform.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -66,6 +67,20 @@ struct compute_ranges {
     if (i == 0 || keys[i - 1] != k) begin[cell] = std::uint32_t(i);
     if (i == n - 1 || keys[i + 1] != k) end[cell] = std::uint32_t(i + 1);
   }
+};
+
+/// 64-bit sort key: the cell key above the particle id, so that ties within a cell are broken by id.
+template <class View>
+struct key_and_id {
+  View v;
+  const std::uint32_t* keys;
+  std::uint64_t* wide;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int i) const {
+    wide[i] = (std::uint64_t(keys[i]) << 32) | std::uint64_t(load<fields::id>(v, i));
+  }
+};
+struct high_word {
+  TWOPHASE_SPH_HOST_DEVICE std::uint32_t operator()(std::uint64_t k) const { return std::uint32_t(k >> 32); }
 };
 
 struct is_flagged {
@@ -121,7 +136,20 @@ class cell_list {
     thrust::for_each(policy, first, last,
                      detail::compute_keys<Dim, Real, Order, decltype(pv)>{pv, grid_, thrust::raw_pointer_cast(keys_.data())});
     thrust::sequence(policy, permutation_.begin(), permutation_.end());
-    thrust::sort_by_key(policy, keys_.begin(), keys_.end(), permutation_.begin());
+    if (ties_by_id_) {
+      if constexpr (has_field_v<fields::id, Fields>) {
+        wide_keys_.resize(n);
+        thrust::for_each(policy, first, last,
+                         detail::key_and_id<decltype(pv)>{pv, thrust::raw_pointer_cast(keys_.data()),
+                                                          thrust::raw_pointer_cast(wide_keys_.data())});
+        thrust::sort_by_key(policy, wide_keys_.begin(), wide_keys_.end(), permutation_.begin());
+        thrust::transform(policy, wide_keys_.begin(), wide_keys_.end(), keys_.begin(), detail::high_word{});
+      } else {
+        throw std::logic_error("twophase_sph: cell_list::order_ties_by_id needs the id field");
+      }
+    } else {
+      thrust::sort_by_key(policy, keys_.begin(), keys_.end(), permutation_.begin());
+    }
     particles.reorder(permutation_);
 
     // 5. cell ranges (empty cells: begin == end == 0)
@@ -153,6 +181,14 @@ class cell_list {
     return v;
   }
 
+  /// With `on`, particles of one cell are sorted by their id (a 64-bit sort, about twice the
+  /// cost of the default 32-bit one) instead of keeping the order they came in. The memory order
+  /// then depends only on positions and ids, not on history, so every neighbour sum runs in the
+  /// same order however the particles were split or gathered: a decomposed run (mpi/) equals
+  /// the single-process run bit for bit. Off by default.
+  void order_ties_by_id(bool on) { ties_by_id_ = on; }
+  bool orders_ties_by_id() const { return ties_by_id_; }
+
   const cell_grid<Dim, Real>& grid() const { return grid_; }
   /// The last sort's permutation: sorted particle i was particle permutation()[i] before the build.
   const vector_type<std::uint32_t>& permutation() const { return permutation_; }
@@ -160,7 +196,7 @@ class cell_list {
 
   /// Bytes held by the cell structure (keys, permutation, flags, cell ranges, sort scratch).
   std::size_t memory_bytes() const {
-    return keys_.capacity() * 4 + permutation_.capacity() * 4 + flags_.capacity() + cell_begin_.capacity() * 4 +
+    return keys_.capacity() * 4 + wide_keys_.capacity() * 8 + permutation_.capacity() * 4 + flags_.capacity() + cell_begin_.capacity() * 4 +
            cell_end_.capacity() * 4 + scratch_.bytes();
   }
 
@@ -191,6 +227,8 @@ class cell_list {
   cell_grid<Dim, Real> grid_{};
   vector_type<std::uint32_t> keys_, permutation_, cell_begin_, cell_end_;
   vector_type<std::uint8_t> flags_;
+  vector_type<std::uint64_t> wide_keys_;  // only with order_ties_by_id
+  bool ties_by_id_ = false;
   memory::scratch_pool<Space> scratch_;  // temporary storage of the sort and the search
   int built_for_ = -1;
 };

@@ -61,6 +61,30 @@ struct scene {
   }
 
   int size() const { return int(position.size()); }
+
+  /// The scene of particles `indices` (in that order) of this one: same box, dx, gravity and
+  /// surface level; every per-particle array that is filled here is filled there.
+  scene subset(const std::vector<int>& indices) const {
+    scene out;
+    out.box = box;
+    out.dx = dx;
+    out.gravity = gravity;
+    out.surface_level = surface_level;
+    auto pick = [&](const auto& from, auto& to) {
+      if (from.empty()) return;
+      to.reserve(indices.size());
+      for (int i : indices) to.push_back(from.at(std::size_t(i)));
+    };
+    pick(position, out.position);
+    pick(velocity, out.velocity);
+    pick(kind, out.kind);
+    pick(wall_normal, out.wall_normal);
+    pick(wall_distance, out.wall_distance);
+    pick(sediment_fraction, out.sediment_fraction);
+    pick(pressure, out.pressure);
+    return out;
+  }
+
   int count(fields::particle_kind k) const {
     int c = 0;
     for (auto v : kind) c += v == std::uint8_t(k);

@@ -1,0 +1,69 @@
+/// \file rank_link.hpp
+/// \brief What a simulation asks of the rank it runs on when it is one part of a decomposed run.
+///
+/// A simulation with no link attached is a single process and never looks at this. The MPI
+/// halo exchange (mpi/halo_exchange.hpp) implements it; the interface itself needs no MPI, so the
+/// simulations compile without it.
+#pragma once
+
+#include "twophase_sph/simulation_diagnostics.hpp"
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+namespace twophase_sph {
+
+/// The simulation's side of a domain decomposition.
+/// \tparam Set the particle_set type of the simulation (its fields and memory space).
+///
+/// Contract, as the simulations use it:
+/// - `exchange(particles)` runs before every neighbour build: it drops the ghosts of the last
+///   exchange, sends the owned particles that left this rank's sub-domain to their new owners,
+///   takes in the ones that arrived, and appends fresh ghost copies of the neighbours' particles
+///   within the halo. Every rank calls it at the same points (it is collective).
+/// - `follow(permutation)` runs after the build's reorder, so that `ghosts()` stays aligned.
+/// - `ghosts()` is one byte per particle in the set's memory space (1 = ghost), or nullptr when
+///   the set holds no ghosts; reductions (Δt, health, observables) skip the ghosts.
+/// - `max_all` and `any_all` are collective reductions over every rank.
+template <class Set>
+class rank_link {
+ public:
+  using index_vector = typename Set::template vector_type<std::uint32_t>;
+  virtual ~rank_link() = default;
+  virtual void exchange(Set& particles) = 0;
+  virtual void follow(const index_vector& permutation) = 0;
+  [[nodiscard]] virtual const std::uint8_t* ghosts() const = 0;
+  /// Replaces each of `values[0..n)` by its largest value over every rank.
+  virtual void max_all(double* values, int n) const = 0;
+  /// True on every rank when `local` is true on any.
+  [[nodiscard]] virtual bool any_all(bool local) const = 0;
+};
+
+/// Runs `check` (which throws blow_up_error on a bad particle) so that every rank of a decomposed
+/// run stops together: the rank that found the problem rethrows its own diagnostic, the others
+/// throw one that points to it. Without a link it simply runs `check`.
+template <class Link, class Check>
+void check_on_every_rank(const Link* link, long step, double time, Check&& check) {
+  if (link == nullptr) {
+    check();
+    return;
+  }
+  std::string what;
+  bool failed = false;
+  try {
+    check();
+  } catch (const blow_up_error& e) {
+    failed = true;
+    what = e.what();
+  }
+  if (!link->any_all(failed)) return;
+  if (failed) throw blow_up_error(what);
+  std::ostringstream os;
+  os << "twophase_sph: run stopped at step " << step << ", time " << time
+     << " s: another rank found a bad particle (its message names it); the last snapshot written before this "
+        "step is the last good one";
+  throw blow_up_error(os.str());
+}
+
+}  // namespace twophase_sph
