@@ -2,7 +2,7 @@
 # Installs what building and testing twophase_sph needs on a fresh Debian 12 machine (apt-get only).
 # The CUDA toolkit (nvcc, thrust, cub) is expected in /usr/local/cuda, as on the project's machines.
 set -euo pipefail
-pkgs=(cmake g++ gcc make libeigen3-dev catch2 libomp-dev libhdf5-dev python3-h5py python3-numpy)
+pkgs=(cmake g++ gcc make libeigen3-dev catch2 libomp-dev libhdf5-dev python3-h5py python3-numpy libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

@@ -148,6 +148,9 @@ if(TWOPHASE_SPH_HAVE_MPI)
     twophase_sph_target_sources(${target} ${src})
     target_link_libraries(${target} PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_mpi_catch_main
                           twophase_sph_warnings)
+    if(TARGET twophase_sph_hdf5)
+      target_link_libraries(${target} PRIVATE twophase_sph_hdf5)
+    endif()
     foreach(ranks 1 2 3 4)
       add_test(NAME ${target}_np${ranks}
                COMMAND ${TWOPHASE_SPH_MPIEXEC} -np ${ranks} --oversubscribe $<TARGET_FILE:${target}>)
@@ -155,4 +158,14 @@ if(TWOPHASE_SPH_HAVE_MPI)
         ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
     endforeach()
   endforeach()
+  # ParaView opens the 3-rank run's <base>.xdmf as one data set holding every particle once
+  find_program(TWOPHASE_SPH_PVPYTHON pvpython)
+  if(TARGET mpi_test_distributed_output AND TWOPHASE_SPH_PVPYTHON)
+    set_tests_properties(mpi_test_distributed_output_np3 PROPERTIES FIXTURES_SETUP mpi_output_np3)
+    add_test(NAME mpi_output_paraview_check
+             COMMAND ${TWOPHASE_SPH_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_distributed_xdmf.py
+                     mpi_output_test_np3/dam.xdmf --particles mpi_output_test_np3/expected_particles.txt --times 2)
+    set_tests_properties(mpi_output_paraview_check PROPERTIES FIXTURES_REQUIRED mpi_output_np3 LABELS "mpi;io"
+                         PASS_REGULAR_EXPRESSION "check_distributed_xdmf: ok" TIMEOUT 120)
+  endif()
 endif()

@@ -172,19 +172,29 @@ class snapshot_series {
         "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
         "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n <Domain>\n"
         "  <Grid Name=\"" + base_ + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const snapshot_entry& e : entries_) {
-      const std::string n = std::to_string(e.count);
-      x += "   <Grid Name=\"" + e.file.substr(0, e.file.size() - 3) + "\" GridType=\"Uniform\">\n    <Time Value=\"" +
-           format(e.time) + "\"/>\n    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
-           "\" NodesPerElement=\"1\">\n" + data_item(e.file, "connectivity", {connectivity_type(e.count), {e.count}}) +
-           "    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n" +
-           data_item(e.file, "position", {e.position_type, {e.count, 3}}) + "    </Geometry>\n";
-      for (const auto& [name, di] : e.fields)
-        x += "    <Attribute Name=\"" + name + "\" AttributeType=\"" + (di.shape.size() == 1 ? "Scalar" : "Vector") +
-             "\" Center=\"Node\">\n" + data_item(e.file, name, di) + "    </Attribute>\n";
-      x += "   </Grid>\n";
-    }
+    for (const snapshot_entry& e : entries_) x += grid_xml(e, true);
     return x + "  </Grid>\n </Domain>\n</Xdmf>\n";
+  }
+
+  /// \brief The XDMF `<Grid>` (Polyvertex, with `<Time>` when `with_time`) of one snapshot file,
+  ///        with every path as `e.file` holds it; for indexes over several series (mpi/).
+  [[nodiscard]] static std::string grid_xml(const snapshot_entry& e, bool with_time) {
+    const std::string n = std::to_string(e.count);
+    std::string x = "   <Grid Name=\"" + e.file.substr(0, e.file.size() - 3) + "\" GridType=\"Uniform\">\n";
+    if (with_time) x += "    <Time Value=\"" + format(e.time) + "\"/>\n";
+    x += "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\">\n" +
+         data_item(e.file, "connectivity", {connectivity_type(e.count), {e.count}}) +
+         "    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n" +
+         data_item(e.file, "position", {e.position_type, {e.count, 3}}) + "    </Geometry>\n";
+    for (const auto& [name, di] : e.fields)
+      x += "    <Attribute Name=\"" + name + "\" AttributeType=\"" + (di.shape.size() == 1 ? "Scalar" : "Vector") +
+           "\" Center=\"Node\">\n" + data_item(e.file, name, di) + "    </Attribute>\n";
+    return x + "   </Grid>\n";
+  }
+  /// \brief `v` as the shortest decimal that reads back to the same double (XDMF times).
+  [[nodiscard]] static std::string format(double v) {
+    char buf[64];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
   }
 
  private:
@@ -209,10 +219,6 @@ class snapshot_series {
   }
   static std::size_t size_of(const snapshot_values& v) {
     return std::visit([](auto s) { return s.size(); }, v);
-  }
-  static std::string format(double v) {
-    char buf[64];
-    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
   }
   std::string file_name(std::size_t index) const {
     std::string digits = std::to_string(index);
