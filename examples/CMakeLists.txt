@@ -77,3 +77,21 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   set_tests_properties(example_settling_column_rejects_bad_input PROPERTIES
                        LABELS "example" PASS_REGULAR_EXPRESSION "--alpha0 must be in")
 endif()
+
+# Decomposed runs (with MPI): the 2D dam break on 2 host ranks, and its bad-input message.
+if(TWOPHASE_SPH_HAVE_MPI)
+  twophase_sph_add_example(07_mpi_dam_break mpi_dam_break)
+  target_link_libraries(mpi_dam_break PRIVATE twophase_sph_mpi)
+  if(TWOPHASE_SPH_ENABLE_TESTS)
+    set(_mpi_env "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+    add_test(NAME example_mpi_dam_break_np2
+             COMMAND ${TWOPHASE_SPH_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:mpi_dam_break> --dx 0.0146 --t-end 0.1
+                     --output-every 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break)
+    set_tests_properties(example_mpi_dam_break_np2 PROPERTIES LABELS "example;mpi" PROCESSORS 2 ENVIRONMENT "${_mpi_env}"
+                         PASS_REGULAR_EXPRESSION "migrations; wrote front.csv")
+    add_test(NAME example_mpi_dam_break_rejects_bad_input
+             COMMAND ${TWOPHASE_SPH_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:mpi_dam_break> --dim 4)
+    set_tests_properties(example_mpi_dam_break_rejects_bad_input PROPERTIES LABELS "example;mpi" ENVIRONMENT "${_mpi_env}"
+                         PASS_REGULAR_EXPRESSION "--dim must be in")
+  endif()
+endif()

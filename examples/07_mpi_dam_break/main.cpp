@@ -1,0 +1,225 @@
+// 07_mpi_dam_break: a dam break split over MPI ranks (slabs along the tank, balanced by particle
+// count, halo exchange and migration each force evaluation). Run it under mpiexec:
+//   mpiexec -np 4 build/examples/mpi_dam_break --dim 2 --t-end 0.4
+//   mpiexec -np 2 build/examples/mpi_dam_break --dim 3 --dx 0.02      (SPHERIC test 2)
+// In CUDA builds each rank takes GPU (node-local rank mod GPUs); host builds run host ranks.
+//
+// Writes into --out (rank 0 writes the shared files):
+//   front.csv        t, surge-front x, kinetic energy, fluid mass, particles owned (min, max over ranks)
+//   dam.xdmf         (with HDF5) the whole run for ParaView: one spatial collection per output
+//                    time over the ranks' files dam_rNNNN_NNNNNN.h5
+//   final.png        (2D, up to 2 × 10^6 particles) all particles at the end, coloured by owning rank
+//   summary.json     ranks, particles, steps, time stepping wall seconds (output excluded),
+//                    particle-steps per second, ghosts and memory per rank, migrations
+// A blow-up stops every rank with the diagnostic of the rank that found it.
+#include "../common/cli.hpp"
+
+#include <twophase_sph/io/png_writer.hpp>
+#include <twophase_sph/io/progress.hpp>
+#include <twophase_sph/io/scatter_plot.hpp>
+#include <twophase_sph/mpi/device_binding.hpp>
+#include <twophase_sph/mpi/distributed_simulation.hpp>
+#include <twophase_sph/mpi/distributed_snapshots.hpp>
+#include <twophase_sph/physics/single_phase.hpp>
+#include <twophase_sph/scenes/tank_scenes.hpp>
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+namespace tps = twophase_sph;
+namespace f = twophase_sph::fields;
+
+namespace {
+using Real = float;
+using physics = tps::single_phase<>;
+
+struct settings {
+  int dim = 2;
+  double dx = 0.0073, t_end = 0.4, output_every = 0.1, cfl = 0.2;
+  int rebalance_every = 50;
+  int axis = 0;  // along the tank (the box's longest axis is the height in 2D: it leaves room above)
+  bool ties_by_id = false;
+  std::string out = "results/mpi_dam_break";
+};
+
+template <int Dim>
+tps::scenes::scene<Dim, Real> make_scene(const settings& s) {
+  if constexpr (Dim == 2) {
+    tps::scenes::tank_geometry<Real> g;  // Koshizuka & Oka (1996): a = 0.146 m, H = 2a, tank 4a
+    g.dx = Real(s.dx);
+    return tps::scenes::water_column_in_tank<2, Real>(g);
+  } else {
+    return tps::scenes::spheric_test2<Real>(Real(s.dx));
+  }
+}
+
+template <int Dim>
+void write_final_png(const typename tps::mpi::distributed_simulation<Dim, Real, physics>::host_set& all,
+                     const std::vector<int>& owner, const std::filesystem::path& file, double x_max, double z_max,
+                     int ranks, double time) {
+  std::vector<double> x, z, v;
+  for (int i = 0; i < all.size(); ++i) {
+    x.push_back(all.template component<f::position>(0)[std::size_t(i)]);
+    z.push_back(all.template component<f::position>(Dim - 1)[std::size_t(i)]);
+    v.push_back(all.template component<f::kind>()[std::size_t(i)] == 0 ? owner[std::size_t(i)] : -1.0);
+  }
+  tps::io::scatter_plot_options o;
+  o.width = 1000;
+  o.height = 560;
+  o.x_min = -0.03, o.x_max = x_max, o.y_min = -0.03, o.y_max = z_max;
+  o.value_min = 0, o.value_max = std::max(1, ranks - 1);
+  o.marker_radius = 2;
+  char title[128];
+  std::snprintf(title, sizeof title, "dam break on %d ranks  t = %.3f s  colour: owning rank", ranks, time);
+  o.title = title;
+  tps::io::write_png(file, tps::io::scatter_plot(x, z, v, o));
+}
+
+template <int Dim>
+int run(const settings& s, MPI_Comm comm) {
+  using dsim_t = tps::mpi::distributed_simulation<Dim, Real, physics>;
+  const tps::mpi::communicator world(comm);
+  const bool root = world.is_root();
+  const auto scene = make_scene<Dim>(s);
+  typename dsim_t::parameters p;
+  p.cfl = Real(s.cfl);
+  p.eos.c0 = Real(Dim == 2 ? 10 * std::sqrt(2 * 9.81 * 0.292) : 10 * std::sqrt(2 * 9.81 * 0.55));
+  p.order_ties_by_id = s.ties_by_id;
+  tps::mpi::decomposition_options o;
+  o.rebalance_every = s.rebalance_every;
+  o.axis = s.axis;
+  dsim_t sim(comm, scene, p, o);
+  const std::filesystem::path dir(s.out);
+  if (root) std::filesystem::create_directories(dir);
+  world.barrier();
+  if (root)
+    std::cout << "mpi_dam_break: " << Dim << "D, " << scene.size() << " particles on " << world.size()
+              << " ranks (slabs along axis " << sim.decomposition().axis() << "), dx = " << s.dx << " m, device system "
+              << tps::device_system_name() << (sim.passes_device_buffers() ? ", CUDA-aware MPI" : "") << "\n";
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+  tps::mpi::distributed_series series(world, dir, "dam");
+#endif
+  std::ofstream csv;
+  if (root) {
+    csv.open(dir / "front.csv");
+    if (!csv) throw std::runtime_error("cannot write " + (dir / "front.csv").string());
+    csv << "t,front_x,kinetic_energy,fluid_mass,owned_min,owned_max\n";
+  }
+  tps::io::progress_reporter progress(scene.size(), s.t_end, 2.0, root ? stdout : nullptr);
+  double next_out = 0, next_row = 0, stepping = 0;
+  long ghosts_max = 0;
+  auto observe = [&](const dsim_t& d) {
+    if (d.time() + 1e-9 >= next_row) {
+      const auto ob = d.observe();
+      const auto owned = world.all_gather(long(d.owned_count()));
+      if (root)
+        csv << d.time() << ',' << ob.front << ',' << ob.kinetic_energy << ',' << ob.mass << ','
+            << *std::min_element(owned.begin(), owned.end()) << ',' << *std::max_element(owned.begin(), owned.end())
+            << '\n';
+      next_row += 0.01;
+    }
+    if (d.time() + 1e-9 >= next_out) {
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+      series.write(d);
+#endif
+      next_out += s.output_every;
+    }
+    ghosts_max = std::max(ghosts_max, long(d.ghost_count()));
+    if (root) progress.update(d.time(), d.step_count(), d.last_dt());
+  };
+  observe(sim);
+  while (sim.time() < Real(s.t_end)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.step();
+    stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    observe(sim);
+  }
+  double slowest = stepping;
+  world.max_all(&slowest, 1);
+  if (root) progress.update(sim.time(), sim.step_count(), sim.last_dt(), true);
+  const long migrated = sim.migrated_total();
+  const auto memory = world.all_gather(long(sim.memory_bytes()));
+  const auto ghosts = world.all_gather(ghosts_max);
+  if (Dim == 2 && scene.size() <= 2000000) {
+    // every particle on rank 0, coloured by the rank that owns its position
+    const auto all = sim.gather();
+    if (root) {
+      // rank of each particle from the decomposition (what the next exchange will use)
+      const auto v = sim.decomposition().view();
+      std::vector<int> owner(std::size_t(all.size()));
+      for (int i = 0; i < all.size(); ++i) {
+        tps::vec<Dim, Real> x;
+        for (int d = 0; d < Dim; ++d) x[d] = all.template component<f::position>(d)[std::size_t(i)];
+        owner[std::size_t(i)] = v.owner_of_column(v.column_of(sim.domain().wrap(x)[v.axis]));
+      }
+      write_final_png<Dim>(all, owner, dir / "final.png", 0.584 + 0.03, 0.292 * 1.2, world.size(), double(sim.time()));
+    }
+  }
+  if (root) {
+    long mem_max = *std::max_element(memory.begin(), memory.end());
+    std::ofstream js(dir / "summary.json");
+    js << "{\n  \"dimension\": " << Dim << ",\n  \"ranks\": " << world.size() << ",\n  \"particles\": " << scene.size()
+       << ",\n  \"dx\": " << s.dx << ",\n  \"steps\": " << sim.step_count() << ",\n  \"t_end\": " << sim.time()
+       << ",\n  \"stepping_wall_seconds\": " << slowest << ",\n  \"particle_steps_per_second\": "
+       << double(scene.size()) * double(sim.step_count()) / slowest << ",\n  \"particles_migrated\": " << migrated
+       << ",\n  \"ghosts_max_per_rank\": [";
+    for (std::size_t q = 0; q < ghosts.size(); ++q) js << (q ? ", " : "") << ghosts[q];
+    js << "],\n  \"memory_bytes_max_rank\": " << mem_max << ",\n  \"device_system\": \"" << tps::device_system_name()
+       << "\"\n}\n";
+    std::cout << "mpi_dam_break: " << sim.step_count() << " steps in " << slowest << " s of stepping ("
+              << double(scene.size()) * double(sim.step_count()) / slowest << " particle-steps/s), " << migrated
+              << " migrations; wrote front.csv, summary.json" << (Dim == 2 ? ", final.png" : "")
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+              << ", dam.xdmf"
+#endif
+              << " in " << dir.string() << "\n";
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, rc = 0;
+  bool running = false;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  try {
+    settings s;
+    double dim = 2, ties = 0, rebalance = s.rebalance_every, axis = s.axis;
+    examples::cli cli("mpi_dam_break", "dam break split over MPI ranks (2D Koshizuka & Oka, 3D SPHERIC test 2)");
+    cli.real("dim", dim, 2, 3, "2: 2D dam break, 3: SPHERIC test 2");
+    cli.real("dx", s.dx, 1e-4, 0.1, "particle spacing (m)");
+    cli.real("t-end", s.t_end, 0.0, 20.0, "simulated time (s)");
+    cli.real("output-every", s.output_every, 1e-3, 10.0, "time between snapshots (s)");
+    cli.real("cfl", s.cfl, 0.01, 1.0, "Courant factor");
+    cli.real("axis", axis, -1, 2, "slab axis (-1: the longest axis of the box)");
+    cli.real("rebalance-every", rebalance, 0, 1e6, "steps between rebalances by particle count (0: never)");
+    cli.real("ties-by-id", ties, 0, 1, "1: order cells by id (results independent of the rank count, bit for bit)");
+    cli.text("out", s.out, "output folder");
+    cli.parse(argc, argv);
+    s.dim = int(dim);
+    s.ties_by_id = ties > 0.5;
+    s.rebalance_every = int(rebalance);
+    s.axis = int(axis);
+    if (dim != 2 && dim != 3) throw std::invalid_argument("--dim must be 2 or 3");
+    tps::mpi::bind_device_to_rank(MPI_COMM_WORLD);
+    running = true;  // from here an error on one rank must stop the others too
+    rc = s.dim == 2 ? run<2>(s, MPI_COMM_WORLD) : run<3>(s, MPI_COMM_WORLD);
+  } catch (const std::exception& e) {
+    if (running || rank == 0) std::cerr << "mpi_dam_break (rank " << rank << "): error: " << e.what() << "\n";
+    rc = 2;
+    // a blow-up stops every rank together (collective checks); any other error may be on this
+    // rank alone, and the others would wait for it forever
+    if (running && dynamic_cast<const tps::blow_up_error*>(&e) == nullptr) MPI_Abort(MPI_COMM_WORLD, rc);
+  }
+  MPI_Finalize();
+  return rc;
+}
