@@ -22,16 +22,17 @@ cmake --build build/gpu -j"$(nproc)" --target validation_test_settling_column va
   validation_test_hydrostatic validation_test_dam_break_2d spheric_test2_3d > "$out/build.log" 2>&1 \
   || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
 echo "== built in $(( $(date +%s) - start )) s"
-# decomposed runs with CUDA ranks (MPI): built apart, so that a failure here costs nothing else
-mpi_ok=0
-(cmake --build build/gpu -j"$(nproc)" --target mpi_test_decomposed_runs > "$out/build_mpi.log" 2>&1 && echo built) | grep -q built \
-  && mpi_ok=1 || { echo "== MPI test build failed or MPI absent:"; grep -E 'error|MPI' "$out/build_mpi.log" | head -20; }
+
 # 1 and 2 side by side (the example runs while the two tests share the GPU)
 (timeout $(( $(left) - 20 )) build/gpu/examples/spheric_test2_3d --dx 0.02 --data tests/data/kleefsman_2005_heights.csv \
    --out "$out/spheric_dx002" > "$out/spheric.log" 2>&1; echo "== spheric rc=$? at $(( $(date +%s) - start )) s" >> "$out/spheric.log") &
 timeout $(( $(left) - 20 )) ctest --test-dir build/gpu -R "^validation_test_(settling_column|poiseuille_2d)$" -j2 \
   --output-on-failure > "$out/ctest_ci.log" 2>&1
 echo "== CI-label tests rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed" "$out/ctest_ci.log"
+# decomposed runs with CUDA ranks (MPI): built after the owed tests, so that a failure here costs nothing else
+mpi_ok=0
+(cmake --build build/gpu -j"$(nproc)" --target mpi_test_decomposed_runs > "$out/build_mpi.log" 2>&1 && echo built) | grep -q built \
+  && mpi_ok=1 || { echo "== MPI test build failed or MPI absent:"; grep -E 'error|MPI' "$out/build_mpi.log" | head -20; }
 if [ "$mpi_ok" = 1 ]; then
   timeout 120 ctest --test-dir build/gpu -R "^mpi_test_decomposed_runs_np(1|2)$" --output-on-failure > "$out/ctest_mpi.log" 2>&1
   echo "== MPI (CUDA ranks sharing the GPU) rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|rank " "$out/ctest_mpi.log"

@@ -301,18 +301,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   }
 
   void rebuild() {
-    if (link_) link_->exchange(particles_);
-    check_on_every_rank(link_, step_ + 1, double(time_), [&] {
-      try {
-        cells_.build(particles_, box_, kernel_.support_radius());
-      } catch (const std::runtime_error& e) {
-        std::ostringstream os;
-        os << "twophase_sph: run stopped at step " << step_ + 1 << " (during its force evaluations), time " << time_
-           << " s: " << e.what() << "; the last snapshot written before this step is the last good one";
-        throw blow_up_error(os.str());
-      }
-    });
-    if (link_) link_->follow(cells_.permutation());
+    build_cells_on_every_rank(link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_));
   }
 
   void mark(double& slot) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace twophase_sph {
@@ -64,6 +65,26 @@ void check_on_every_rank(const Link* link, long step, double time, Check&& check
      << " s: another rank found a bad particle (its message names it); the last snapshot written before this "
         "step is the last good one";
   throw blow_up_error(os.str());
+}
+
+/// The neighbour build of a simulation step, decomposed or not: the link's exchange (when
+/// there is a link), `cells.build(particles, box, support)` with any error turned into a
+/// blow_up_error that stops every rank, then the link follows the build's reorder.
+template <class Link, class Cells, class Set, class Box, class Real>
+void build_cells_on_every_rank(Link* link, Cells& cells, Set& particles, const Box& box, Real support, long step,
+                               double time) {
+  if (link) link->exchange(particles);
+  check_on_every_rank(link, step + 1, time, [&] {
+    try {
+      cells.build(particles, box, support);
+    } catch (const std::runtime_error& e) {
+      std::ostringstream os;
+      os << "twophase_sph: run stopped at step " << step + 1 << " (during its force evaluations), time " << time
+         << " s: " << e.what() << "; the last snapshot written before this step is the last good one";
+      throw blow_up_error(os.str());
+    }
+  });
+  if (link) link->follow(cells.permutation());
 }
 
 }  // namespace twophase_sph
