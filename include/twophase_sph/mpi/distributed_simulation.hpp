@@ -86,6 +86,20 @@ class distributed_simulation {
         link_(comm_, slabs_, s.box, halo_depth(support_), options_.direct_device_buffers) {
     local_.attach(&link_);
   }
+  /// Restarts from a saved state (mpi/distributed_checkpoint.hpp): `part` is any share of the
+  /// particles on each rank (together every particle once, e.g. the files of a checkpoint
+  /// written by any number of ranks); the split is balanced over all of them and the particles
+  /// move to their owners at the first exchange.
+  distributed_simulation(MPI_Comm comm, const host_set& part, const scenes::scene<Dim, Real>& s, const parameters& p,
+                         Real time, long step, Real last_dt, decomposition_options o = {})
+      : comm_(comm),
+        options_(validated(o)),
+        support_(kernel_type(p.h_over_dx * s.dx).support_radius()),
+        slabs_(split_of(comm_, s, part, support_, options_)),
+        local_(part, s, p, time, step, last_dt),
+        link_(comm_, slabs_, s.box, halo_depth(support_), options_.direct_device_buffers) {
+    local_.attach(&link_);
+  }
   distributed_simulation(const distributed_simulation&) = delete;
   distributed_simulation& operator=(const distributed_simulation&) = delete;
 
@@ -191,6 +205,19 @@ class distributed_simulation {
     s.validate();
     const auto counts = slab_decomposition<Dim, Real>::columns_of(s.box, support, o.axis, s.position);
     return slab_decomposition<Dim, Real>::balanced(s.box, support, o.axis, ranks, counts);
+  }
+
+  /// The balanced split of the particles that the ranks hold between them (collective).
+  static slab_decomposition<Dim, Real> split_of(const communicator& comm, const scenes::scene<Dim, Real>& s,
+                                                const host_set& part, Real support, const decomposition_options& o) {
+    s.box.validate();
+    std::vector<vec<Dim, Real>> x(std::size_t(part.size()));
+    for (int i = 0; i < part.size(); ++i)
+      for (int d = 0; d < Dim; ++d) x[std::size_t(i)][d] = part.template component<fields::position>(d)[std::size_t(i)];
+    const int axis = slab_decomposition<Dim, Real>::uniform(s.box, support, o.axis, 1).axis();
+    std::vector<long> counts = slab_decomposition<Dim, Real>::columns_of(s.box, support, axis, x);
+    comm.sum_all(counts.data(), int(counts.size()));
+    return slab_decomposition<Dim, Real>::balanced(s.box, support, axis, comm.size(), counts);
   }
 
   /// The t = 0 state of the scene particles in this rank's slab, with their ids in the scene.
