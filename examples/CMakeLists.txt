@@ -89,6 +89,15 @@ if(TWOPHASE_SPH_HAVE_MPI)
                      --output-every 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break)
     set_tests_properties(example_mpi_dam_break_np2 PROPERTIES LABELS "example;mpi" PROCESSORS 2 ENVIRONMENT "${_mpi_env}"
                          PASS_REGULAR_EXPRESSION "migrations; wrote front.csv")
+    if(TARGET twophase_sph_hdf5)  # a 2-rank run's checkpoint continued on 3 ranks
+      set_tests_properties(example_mpi_dam_break_np2 PROPERTIES FIXTURES_SETUP mpi_db_first)
+      add_test(NAME example_mpi_dam_break_restart_np3
+               COMMAND ${TWOPHASE_SPH_MPIEXEC} -np 3 --oversubscribe $<TARGET_FILE:mpi_dam_break> --dx 0.0146 --t-end 0.15
+                       --output-every 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break_restart
+                       --restart ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break)
+      set_tests_properties(example_mpi_dam_break_restart_np3 PROPERTIES LABELS "example;mpi" PROCESSORS 3
+                           FIXTURES_REQUIRED mpi_db_first ENVIRONMENT "${_mpi_env}" PASS_REGULAR_EXPRESSION "restarting from")
+    endif()
     add_test(NAME example_mpi_dam_break_rejects_bad_input
              COMMAND ${TWOPHASE_SPH_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:mpi_dam_break> --dim 4)
     set_tests_properties(example_mpi_dam_break_rejects_bad_input PROPERTIES LABELS "example;mpi" ENVIRONMENT "${_mpi_env}"

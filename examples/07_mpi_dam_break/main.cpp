@@ -11,6 +11,9 @@
 //   final.png        (2D, up to 2 × 10^6 particles) all particles at the end, coloured by owning rank
 //   summary.json     ranks, particles, steps, time stepping wall seconds (output excluded),
 //                    particle-steps per second, ghosts and memory per rank, migrations
+//   checkpoint_rNNNN.h5 + checkpoint.ranks   (with HDF5) the state at the end; --restart DIR
+//                    continues from DIR's checkpoint on any number of ranks (its snapshots
+//                    then go to dam_continued.xdmf)
 // A blow-up stops every rank with the diagnostic of the rank that found it.
 #include "../common/cli.hpp"
 
@@ -18,6 +21,7 @@
 #include <twophase_sph/io/progress.hpp>
 #include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/mpi/device_binding.hpp>
+#include <twophase_sph/mpi/distributed_checkpoint.hpp>
 #include <twophase_sph/mpi/distributed_simulation.hpp>
 #include <twophase_sph/mpi/distributed_snapshots.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
@@ -32,6 +36,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <vector>
 
 namespace tps = twophase_sph;
@@ -48,6 +53,7 @@ struct settings {
   int axis = 0;  // along the tank (the box's longest axis is the height in 2D: it leaves room above)
   bool ties_by_id = false;
   std::string out = "results/mpi_dam_break";
+  std::string restart;  // folder holding checkpoint_rNNNN.h5 + checkpoint.ranks
 };
 
 template <int Dim>
@@ -96,7 +102,20 @@ int run(const settings& s, MPI_Comm comm) {
   tps::mpi::decomposition_options o;
   o.rebalance_every = s.rebalance_every;
   o.axis = s.axis;
-  dsim_t sim(comm, scene, p, o);
+  const std::string configuration = "mpi_dam_break/" + std::to_string(Dim) + "D/single_phase<>/float";
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+  auto make = [&]() -> std::unique_ptr<dsim_t> {
+    if (s.restart.empty()) return std::make_unique<dsim_t>(comm, scene, p, o);
+    const auto ck = tps::mpi::load_distributed_checkpoint<dsim_t>(world, s.restart, "checkpoint", configuration);
+    if (root) std::cout << "restarting from " << s.restart << " at t = " << ck.time << " s, step " << ck.step << "\n";
+    return std::make_unique<dsim_t>(comm, ck.particles, scene, p, Real(ck.time), ck.step, Real(ck.dt), o);
+  };
+  const std::unique_ptr<dsim_t> owner = make();
+#else
+  if (!s.restart.empty()) throw std::invalid_argument("--restart needs a build with HDF5");
+  const auto owner = std::make_unique<dsim_t>(comm, scene, p, o);
+#endif
+  dsim_t& sim = *owner;
   const std::filesystem::path dir(s.out);
   if (root) std::filesystem::create_directories(dir);
   world.barrier();
@@ -105,7 +124,8 @@ int run(const settings& s, MPI_Comm comm) {
               << " ranks (slabs along axis " << sim.decomposition().axis() << "), dx = " << s.dx << " m, device system "
               << tps::device_system_name() << (sim.passes_device_buffers() ? ", CUDA-aware MPI" : "") << "\n";
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
-  tps::mpi::distributed_series series(world, dir, "dam");
+  // a restart writes a series of its own (a series always starts afresh)
+  tps::mpi::distributed_series series(world, dir, s.restart.empty() ? "dam" : "dam_continued");
 #endif
   std::ofstream csv;
   if (root) {
@@ -114,7 +134,7 @@ int run(const settings& s, MPI_Comm comm) {
     csv << "t,front_x,kinetic_energy,fluid_mass,owned_min,owned_max\n";
   }
   tps::io::progress_reporter progress(scene.size(), s.t_end, 2.0, root ? stdout : nullptr);
-  double next_out = 0, next_row = 0, stepping = 0;
+  double next_out = double(sim.time()), next_row = double(sim.time()), stepping = 0;
   long ghosts_max = 0;
   auto observe = [&](const dsim_t& d) {
     if (d.time() + 1e-9 >= next_row) {
@@ -145,6 +165,9 @@ int run(const settings& s, MPI_Comm comm) {
   double slowest = stepping;
   world.max_all(&slowest, 1);
   if (root) progress.update(sim.time(), sim.step_count(), sim.last_dt(), true);
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+  tps::mpi::save_distributed_checkpoint(dir, "checkpoint", sim, configuration);
+#endif
   const long migrated = sim.migrated_total();
   const auto memory = world.all_gather(long(sim.memory_bytes()));
   const auto ghosts = world.all_gather(ghosts_max);
@@ -178,7 +201,7 @@ int run(const settings& s, MPI_Comm comm) {
               << double(scene.size()) * double(sim.step_count()) / slowest << " particle-steps/s), " << migrated
               << " migrations; wrote front.csv, summary.json" << (Dim == 2 ? ", final.png" : "")
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
-              << ", dam.xdmf"
+              << (s.restart.empty() ? ", dam.xdmf" : ", dam_continued.xdmf") << ", checkpoint"
 #endif
               << " in " << dir.string() << "\n";
   }
@@ -204,6 +227,7 @@ int main(int argc, char** argv) {
     cli.real("rebalance-every", rebalance, 0, 1e6, "steps between rebalances by particle count (0: never)");
     cli.real("ties-by-id", ties, 0, 1, "1: order cells by id (results independent of the rank count, bit for bit)");
     cli.text("out", s.out, "output folder");
+    cli.text("restart", s.restart, "continue from the checkpoint in this folder (any number of ranks; needs HDF5)");
     cli.parse(argc, argv);
     s.dim = int(dim);
     s.ties_by_id = ties > 0.5;
