@@ -18,10 +18,19 @@ gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=ON \
   -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=OFF > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
-cmake --build build/gpu -j"$(nproc)" --target validation_test_settling_column validation_test_poiseuille_2d \
-  validation_test_hydrostatic validation_test_dam_break_2d spheric_test2_3d > "$out/build.log" 2>&1 \
+# GPU_VALIDATION_STAGES=ci: only the two CI-label tests (when little device time is left)
+stages=${GPU_VALIDATION_STAGES:-all}
+targets=(validation_test_settling_column validation_test_poiseuille_2d)
+[ "$stages" = all ] && targets+=(validation_test_hydrostatic validation_test_dam_break_2d spheric_test2_3d)
+cmake --build build/gpu -j"$(nproc)" --target "${targets[@]}" > "$out/build.log" 2>&1 \
   || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
 echo "== built in $(( $(date +%s) - start )) s"
+if [ "$stages" = ci ]; then
+  timeout $(( $(left) - 10 )) ctest --test-dir build/gpu -R "^validation_test_(settling_column|poiseuille_2d)$" -j2 \
+    --output-on-failure > "$out/ctest_ci.log" 2>&1
+  echo "== CI-label tests rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed|settling dx" "$out/ctest_ci.log"
+  exit 0
+fi
 
 # 1 and 2 side by side (the example runs while the two tests share the GPU)
 (timeout $(( $(left) - 20 )) build/gpu/examples/spheric_test2_3d --dx 0.02 --data tests/data/kleefsman_2005_heights.csv \
