@@ -27,6 +27,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -83,8 +84,7 @@ class snapshot_series {
   ///        this series are removed. On resume every `<base>_NNNNNN.h5` is read (root attributes
   ///        `time`, `step`, datasets) and the .xdmf is rewritten from them.
   snapshot_series(std::filesystem::path dir, std::string base, open_mode mode = open_mode::truncate)
-      : dir_(std::move(dir)), base_(std::move(base)) {
-    if (!valid_name(base_)) throw std::invalid_argument("snapshot_series: invalid base name '" + base_ + "'");
+      : dir_(std::move(dir)), base_(checked_base(std::move(base))) {
     std::filesystem::create_directories(dir_);
     std::vector<std::filesystem::path> found;  // listed first: no removal while iterating
     for (const auto& de : std::filesystem::directory_iterator(dir_)) found.push_back(de.path());
@@ -201,12 +201,28 @@ class snapshot_series {
   static void check(bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("twophase_sph::io::snapshot_series::write: " + what);
   }
-  static bool valid_name(const std::string& s) {
-    return !s.empty() && s.front() != '.' && std::ranges::all_of(s, [](char c) {
-      return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-             c == '.';
-    });
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+// g++ 12 at -O3 (the host pass of nvcc builds) reports the characters of a just-moved SSO string
+// as maybe uninitialised when this is inlined into a constructor: a known false positive
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+  static bool valid_name(std::string_view s) {
+    if (s.empty() || s.front() == '.') return false;
+    for (const char c : s)
+      if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+            c == '.'))
+        return false;
+    return true;
   }
+  /// `base` if it is a valid series name.
+  static std::string checked_base(std::string base) {
+    if (!valid_name(base)) throw std::invalid_argument("snapshot_series: invalid base name '" + base + "'");
+    return base;
+  }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
   static bool reserved(const std::string& s) { return s == "position" || s == "connectivity"; }
   static scalar_type connectivity_type(std::uint64_t n) {
     return n <= 0xffffffffu ? scalar_type::uint32 : scalar_type::int64;
