@@ -7,6 +7,7 @@
 #include "twophase_sph/closures/tait.hpp"
 #include "twophase_sph/core/execution.hpp"
 #include "twophase_sph/core/particle_set.hpp"
+#include "twophase_sph/core/overlapped_evaluation.hpp"
 #include "twophase_sph/core/rank_link.hpp"
 #include "twophase_sph/integrators/time_step.hpp"
 #include "twophase_sph/neighbours/cell_list.hpp"
@@ -271,22 +272,32 @@ class simulation {
     last_mark_ = now;
   }
 
+  /// Neighbour build, pressure, SPS stress (when enabled) and rates of every particle
+  /// (core/overlapped_evaluation.hpp: the same sums, overlapped with the halo exchange on a rank
+  /// of a decomposed run).
   void evaluate_rates() {
-    rebuild();
-    mark(phase_.neighbours);
-    auto v = particles_.view();
-    for_each_particle(operators::update_pressure<view_type, Real>{v, eos_});
-    viscosity_type visc{prm_.viscosity};
-    diffusion_type diff{prm_.diffusion};
+    const viscosity_type visc{prm_.viscosity};
+    const diffusion_type diff{prm_.diffusion};
     turbulence_type turb{prm_.turbulence};
-    if constexpr (turbulence_type::enabled) {
-      turb.prm.delta = dx_;
-      for_each_particle(operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type>{
-          v, cells_.view(particles_), kernel_, turb});
-    }
-    for_each_particle(
-        operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type>{
-            v, cells_.view(particles_), kernel_, visc, diff, turb, eos_, gravity_});
+    if constexpr (turbulence_type::enabled) turb.prm.delta = dx_;
+    evaluate_on_every_rank<turbulence_type::enabled>(
+        link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
+        [&] { mark(phase_.neighbours); },
+        [&](const particle_selection& s) {
+          for_each_selected(Space::policy(), s, operators::update_pressure<view_type, Real>{particles_.view(), eos_});
+        },
+        [&]([[maybe_unused]] const particle_selection& s) {
+          if constexpr (turbulence_type::enabled)
+            for_each_selected(Space::policy(), s,
+                              operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type>{
+                                  particles_.view(), cells_.view(particles_), kernel_, turb});
+        },
+        [&](const particle_selection& s) {
+          for_each_selected(
+              Space::policy(), s,
+              operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type>{
+                  particles_.view(), cells_.view(particles_), kernel_, visc, diff, turb, eos_, gravity_});
+        });
     check_launch("wcsph_rates");
     mark(phase_.rates);
   }
@@ -330,6 +341,7 @@ class simulation {
   std::chrono::steady_clock::time_point last_mark_{};
   set_type particles_;
   link_type* link_ = nullptr;  // set when this simulation is one rank of a decomposed run
+  overlap_buffers<typename set_type::template vector_type<std::uint32_t>> overlap_;  // only with a link
   mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
   neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
 };

@@ -7,6 +7,7 @@
 #include "twophase_sph/boundaries/dynamic_boundary.hpp"
 #include "twophase_sph/closures/sediment/mixture_eos.hpp"
 #include "twophase_sph/core/execution.hpp"
+#include "twophase_sph/core/overlapped_evaluation.hpp"
 #include "twophase_sph/core/particle_set.hpp"
 #include "twophase_sph/integrators/two_phase_predictor_corrector.hpp"
 #include "twophase_sph/neighbours/cell_list.hpp"
@@ -312,21 +313,34 @@ class simulation<Dim, Real, Physics, Space, true> {
     last_mark_ = now;
   }
 
+  /// Neighbour build, mixture pressure, stress pass (when a closure needs it) and rates of every
+  /// particle (core/overlapped_evaluation.hpp: the same sums, overlapped with the halo exchange
+  /// on a rank of a decomposed run).
   void evaluate_rates() {
-    rebuild();
-    mark(phase_.neighbours);
-    auto v = particles_.view();
-    for_each_particle(operators::update_mixture_pressure<view_type, Real>{v, eos_});
     const turbulence_type turb{prm_.turbulence};
-    if constexpr (has_stress_pass) {
-      for_each_particle(operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type>{
-          v, cells_.view(particles_), kernel_, pressure_type{prm_.sediment_pressure}, turb, prm_.rho_s});
-    }
-    for_each_particle(operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
-                                                 flux_type, drag_type, turbulence_type, has_stress_pass>{
-        v, cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity}, diffusion_type{prm_.diffusion},
-        flux_type{prm_.sediment_flux}, drag_type{prm_.drag}, turb, eos_,
-        operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
+    evaluate_on_every_rank<has_stress_pass>(
+        link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
+        [&] { mark(phase_.neighbours); },
+        [&](const particle_selection& s) {
+          for_each_selected(Space::policy(), s,
+                            operators::update_mixture_pressure<view_type, Real>{particles_.view(), eos_});
+        },
+        [&]([[maybe_unused]] const particle_selection& s) {
+          if constexpr (has_stress_pass)
+            for_each_selected(
+                Space::policy(), s,
+                operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type>{
+                    particles_.view(), cells_.view(particles_), kernel_, pressure_type{prm_.sediment_pressure}, turb,
+                    prm_.rho_s});
+        },
+        [&](const particle_selection& s) {
+          for_each_selected(Space::policy(), s,
+                            operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
+                                                       flux_type, drag_type, turbulence_type, has_stress_pass>{
+                                particles_.view(), cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity},
+                                diffusion_type{prm_.diffusion}, flux_type{prm_.sediment_flux}, drag_type{prm_.drag},
+                                turb, eos_, operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
+        });
     check_launch("two_phase_rates");
     mark(phase_.rates);
   }
@@ -374,6 +388,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   std::chrono::steady_clock::time_point last_mark_{};
   set_type particles_;
   link_type* link_ = nullptr;  // set when this simulation is one rank of a decomposed run
+  overlap_buffers<typename set_type::template vector_type<std::uint32_t>> overlap_;  // only with a link
   mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
   neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
 };

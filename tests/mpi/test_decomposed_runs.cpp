@@ -173,6 +173,66 @@ TEST_CASE("with the default order one rank is today's run and several differ by 
   }
 }
 
+namespace {
+/// Every particle of a decomposed run after `steps` steps, on rank 0 (sorted by id), with the
+/// exchange overlapped with the interior work or not; `overlapped` gets this rank's count of
+/// overlapped exchanges.
+template <class DSim, class Scene, class Params>
+typename DSim::host_set run_decomposed(const Scene& scene, const Params& p, bool overlap, int steps, long& overlapped) {
+  tps::mpi::decomposition_options o;
+  o.overlap = overlap;
+  DSim d(MPI_COMM_WORLD, scene, p, o);
+  for (int i = 0; i < steps; ++i) d.step();
+  overlapped = d.overlapped_exchanges();
+  std::printf("rank %d of %d, overlap %s: %ld overlapped exchanges, interior share %.2f\n", d.rank(), d.ranks(),
+              overlap ? "on" : "off", overlapped, d.interior_share());
+  return d.gather();
+}
+}  // namespace
+
+// Overlap on and off must agree bit for bit with the default order too (not only with ties by
+// id): the owned particles keep their order and every cell lists the same particles in the
+// same order either way. Both physics here have a stress pass (SPS; two-phase contact pressure
+// and damped Smagorinsky), the deepest case: interior two rings, ghosts two supports deep.
+TEST_CASE("overlapping the halo exchange with the interior changes no bit of the result", "[mpi][overlap]") {
+  const bool several = world_size() > 1;
+  SECTION("water with SPS turbulence, dam break") {
+    using sps_water = tps::single_phase<tps::turbulence<tps::closures::smagorinsky_sps>>;
+    using dsim = tps::mpi::distributed_simulation<2, double, sps_water, tps::memory::device>;
+    const auto scene = small_dam_break();
+    dsim::parameters p;
+    p.eos.c0 = 10 * std::sqrt(2 * 9.81 * 0.292);
+    long with = 0, without = 0;
+    const auto a = run_decomposed<dsim>(scene, p, true, kSteps, with);
+    const auto b = run_decomposed<dsim>(scene, p, false, kSteps, without);
+    CHECK(without == 0);
+    CHECK(with == (several ? 2 * kSteps : 0));  // both evaluations of every step
+    if (is_root()) {
+      REQUIRE(ids_are_each_once(a, scene.size()));
+      CHECK(first_difference(a, b) == "");
+    }
+  }
+  SECTION("two-phase settling column with a stress pass") {
+    using physics = tps::two_phase<tps::sediment_pressure<tps::closures::contact_pressure>,
+                                   tps::turbulence<tps::closures::damped_smagorinsky>>;
+    using dsim = tps::mpi::distributed_simulation<2, double, physics, tps::memory::device>;
+    const auto scene = settling_column();
+    auto p = typename dsim::parameters{};
+    p.eos.c0 = 15;
+    p.drag.omega_s = 0.1;
+    p.viscosity.alpha = 0.05;
+    p.held_axes = 1;
+    long with = 0, without = 0;
+    const auto a = run_decomposed<dsim>(scene, p, true, kSteps, with);
+    const auto b = run_decomposed<dsim>(scene, p, false, kSteps, without);
+    CHECK(with == (several ? 2 * kSteps : 0));
+    if (is_root()) {
+      REQUIRE(ids_are_each_once(a, scene.size()));
+      CHECK(first_difference(a, b) == "");
+    }
+  }
+}
+
 TEST_CASE("a decomposed settling column equals the single-process run and keeps its sediment", "[mpi][settling]") {
   const auto scene = settling_column();
   const auto p = sand_params();

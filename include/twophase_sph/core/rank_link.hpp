@@ -27,6 +27,17 @@ namespace twophase_sph {
 /// - `ghosts()` is one byte per particle in the set's memory space (1 = ghost), or nullptr when
 ///   the set holds no ghosts; reductions (Δt, health, observables) skip the ghosts.
 /// - `max_all` and `any_all` are collective reductions over every rank.
+///
+/// A link that `overlaps()` also offers the exchange in two halves, so that the simulation can
+/// work on its interior while the ghosts travel (core/overlapped_evaluation.hpp):
+/// - `start_exchange(particles)`: what exchange() does up to sending the ghost copies, which it
+///   only starts; the set then holds the owned particles alone;
+/// - `split_interior(particles, count, rings, interior, border)`: the indices, among particles
+///   [0, count), of those whose cell column and the `rings` columns on each side belong to this
+///   rank (their neighbourhood `rings` supports deep holds no ghost), and of the others;
+/// - `progress()`: lets the transfer advance (called between parts of the interior work);
+/// - `finish_exchange()`: waits for the ghosts and returns them (in arrival order);
+/// - `ghosts_appended(owned, size)`: particles [owned, size) of the set are now those ghosts.
 template <class Set>
 class rank_link {
  public:
@@ -35,6 +46,13 @@ class rank_link {
   virtual void exchange(Set& particles) = 0;
   virtual void follow(const index_vector& permutation) = 0;
   [[nodiscard]] virtual const std::uint8_t* ghosts() const = 0;
+  [[nodiscard]] virtual bool overlaps() const = 0;
+  virtual void start_exchange(Set& particles) = 0;
+  virtual void split_interior(const Set& particles, int count, int rings, index_vector& interior,
+                              index_vector& border) = 0;
+  virtual void progress() = 0;
+  [[nodiscard]] virtual Set finish_exchange() = 0;
+  virtual void ghosts_appended(int owned, int size) = 0;
   /// Replaces each of `values[0..n)` by its largest value over every rank.
   virtual void max_all(double* values, int n) const = 0;
   /// True on every rank when `local` is true on any.
@@ -67,16 +85,13 @@ void check_on_every_rank(const Link* link, long step, double time, Check&& check
   throw blow_up_error(os.str());
 }
 
-/// The neighbour build of a simulation step, decomposed or not: the link's exchange (when
-/// there is a link), `cells.build(particles, box, support)` with any error turned into a
-/// blow_up_error that stops every rank, then the link follows the build's reorder.
-template <class Link, class Cells, class Set, class Box, class Real>
-void build_cells_on_every_rank(Link* link, Cells& cells, Set& particles, const Box& box, Real support, long step,
-                               double time) {
-  if (link) link->exchange(particles);
+/// Runs `build()` (a cell build) so that a std::runtime_error from it (a particle outside the
+/// domain or not finite) becomes a blow_up_error that stops every rank.
+template <class Link, class Build>
+void build_or_stop_every_rank(const Link* link, long step, double time, Build&& build) {
   check_on_every_rank(link, step + 1, time, [&] {
     try {
-      cells.build(particles, box, support);
+      build();
     } catch (const std::runtime_error& e) {
       std::ostringstream os;
       os << "twophase_sph: run stopped at step " << step + 1 << " (during its force evaluations), time " << time
@@ -84,6 +99,16 @@ void build_cells_on_every_rank(Link* link, Cells& cells, Set& particles, const B
       throw blow_up_error(os.str());
     }
   });
+}
+
+/// The neighbour build of a simulation step, decomposed or not: the link's exchange (when
+/// there is a link), `cells.build(particles, box, support)` with any error turned into a
+/// blow_up_error that stops every rank, then the link follows the build's reorder.
+template <class Link, class Cells, class Set, class Box, class Real>
+void build_cells_on_every_rank(Link* link, Cells& cells, Set& particles, const Box& box, Real support, long step,
+                               double time) {
+  if (link) link->exchange(particles);
+  build_or_stop_every_rank(link, step, time, [&] { cells.build(particles, box, support); });
   if (link) link->follow(cells.permutation());
 }
 

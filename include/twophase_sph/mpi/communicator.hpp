@@ -40,6 +40,15 @@ inline bool mpi_is_cuda_aware() {
 #endif
 }
 
+/// A personalised all-to-all in flight (communicator::start_all_to_all). The send and receive
+/// buffers, and this object, must stay in place until communicator::wait has returned.
+struct pending_all_to_all {
+  MPI_Request request = MPI_REQUEST_NULL;
+  bool started = false;                 ///< true from start_all_to_all until wait
+  std::vector<int> sc, sd, rc, rd;      ///< byte counts and displacements (MPI reads them until done)
+  std::vector<std::size_t> received;    ///< bytes received from each rank
+};
+
 /// A non-owning handle on an MPI communicator with the collectives of a decomposed run.
 class communicator {
  public:
@@ -82,26 +91,39 @@ class communicator {
   template <class RecvBuffer>
   std::vector<std::size_t> all_to_all(const char* send, const std::vector<std::size_t>& send_bytes,
                                       RecvBuffer& recv) const {
-    std::vector<int> sc(static_cast<std::size_t>(size_)), sd(static_cast<std::size_t>(size_)), rc(static_cast<std::size_t>(size_)), rd(static_cast<std::size_t>(size_));
-    std::size_t offset = 0;
-    for (int q = 0; q < size_; ++q) {
-      sc[std::size_t(q)] = to_int(send_bytes[std::size_t(q)]);
-      sd[std::size_t(q)] = to_int(offset);
-      offset += send_bytes[std::size_t(q)];
-    }
-    check_mpi(MPI_Alltoall(sc.data(), 1, MPI_INT, rc.data(), 1, MPI_INT, comm_), "MPI_Alltoall");
-    std::size_t total = 0;
-    std::vector<std::size_t> out(static_cast<std::size_t>(size_));
-    for (int q = 0; q < size_; ++q) {
-      rd[std::size_t(q)] = to_int(total);
-      out[std::size_t(q)] = std::size_t(rc[std::size_t(q)]);
-      total += out[std::size_t(q)];
-    }
-    to_int(total);
-    recv.resize(total);
-    check_mpi(MPI_Alltoallv(send, sc.data(), sd.data(), MPI_BYTE, raw(recv), rc.data(), rd.data(), MPI_BYTE, comm_),
+    pending_all_to_all op;
+    exchange_counts(send_bytes, recv, op);
+    check_mpi(MPI_Alltoallv(send, op.sc.data(), op.sd.data(), MPI_BYTE, raw(recv), op.rc.data(), op.rd.data(),
+                            MPI_BYTE, comm_),
               "MPI_Alltoallv");
-    return out;
+    return op.received;
+  }
+
+  /// The same exchange, started (the byte counts travel at once, the data with MPI_Ialltoallv):
+  /// `recv` is resized now and filled by the time wait(op) returns.
+  template <class RecvBuffer>
+  void start_all_to_all(const char* send, const std::vector<std::size_t>& send_bytes, RecvBuffer& recv,
+                        pending_all_to_all& op) const {
+    if (op.started) throw std::logic_error("twophase_sph::mpi: start_all_to_all on an exchange still in flight");
+    exchange_counts(send_bytes, recv, op);
+    check_mpi(MPI_Ialltoallv(send, op.sc.data(), op.sd.data(), MPI_BYTE, raw(recv), op.rc.data(), op.rd.data(),
+                             MPI_BYTE, comm_, &op.request),
+              "MPI_Ialltoallv");
+    op.started = true;
+  }
+  /// Lets a started exchange advance (MPI_Test); true when it has completed.
+  bool test(pending_all_to_all& op) const {
+    if (op.request == MPI_REQUEST_NULL) return true;
+    int done = 0;
+    check_mpi(MPI_Test(&op.request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    return done != 0;
+  }
+  /// Waits for a started exchange; returns the bytes received from each rank.
+  const std::vector<std::size_t>& wait(pending_all_to_all& op) const {
+    if (!op.started) throw std::logic_error("twophase_sph::mpi: wait on an exchange that was not started");
+    check_mpi(MPI_Wait(&op.request, MPI_STATUS_IGNORE), "MPI_Wait");
+    op.started = false;
+    return op.received;
   }
 
   /// Gathers byte blocks on rank 0 (returns each rank's byte count there; empty elsewhere).
@@ -126,6 +148,32 @@ class communicator {
   }
 
  private:
+  /// Byte counts and displacements of both sides (MPI_Alltoall of the counts); resizes `recv`.
+  template <class RecvBuffer>
+  void exchange_counts(const std::vector<std::size_t>& send_bytes, RecvBuffer& recv, pending_all_to_all& op) const {
+    const auto n = static_cast<std::size_t>(size_);
+    op.sc.assign(n, 0);
+    op.sd.assign(n, 0);
+    op.rc.assign(n, 0);
+    op.rd.assign(n, 0);
+    op.received.assign(n, 0);
+    std::size_t offset = 0;
+    for (std::size_t q = 0; q < n; ++q) {
+      op.sc[q] = to_int(send_bytes[q]);
+      op.sd[q] = to_int(offset);
+      offset += send_bytes[q];
+    }
+    check_mpi(MPI_Alltoall(op.sc.data(), 1, MPI_INT, op.rc.data(), 1, MPI_INT, comm_), "MPI_Alltoall");
+    std::size_t total = 0;
+    for (std::size_t q = 0; q < n; ++q) {
+      op.rd[q] = to_int(total);
+      op.received[q] = std::size_t(op.rc[q]);
+      total += op.received[q];
+    }
+    to_int(total);
+    recv.resize(total);
+  }
+
   static int to_int(std::size_t n) {
     if (n > std::size_t(std::numeric_limits<int>::max()))
       throw std::runtime_error("twophase_sph::mpi: a message of " + std::to_string(n) +

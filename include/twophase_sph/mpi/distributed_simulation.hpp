@@ -46,6 +46,9 @@ struct decomposition_options {
   int axis = -1;             ///< slab axis: 0 … Dim-1, or -1 for the longest axis of the box [-1]
   int rebalance_every = 0;   ///< steps between rebalances by particle count; 0 = never [0]
   bool direct_device_buffers = true;  ///< device buffers straight to a CUDA-aware MPI [true]
+  /// compute the interior while the ghosts travel (core/overlapped_evaluation.hpp); the
+  /// results are the same bit for bit either way [true]
+  bool overlap = true;
 
   void validate() const {
     if (rebalance_every < 0)
@@ -83,7 +86,7 @@ class distributed_simulation {
         support_(kernel_type(p.h_over_dx * s.dx).support_radius()),
         slabs_(initial_split(s, support_, options_, comm_.size())),
         local_(local_state(s, p, slabs_, comm_.rank()), s, p, Real(0), 0, Real(0)),
-        link_(comm_, slabs_, s.box, halo_depth(support_), options_.direct_device_buffers) {
+        link_(comm_, slabs_, s.box, halo_depth(support_), options_.direct_device_buffers, options_.overlap) {
     local_.attach(&link_);
   }
   /// Restarts from a saved state (mpi/distributed_checkpoint.hpp): `part` is any share of the
@@ -97,7 +100,7 @@ class distributed_simulation {
         support_(kernel_type(p.h_over_dx * s.dx).support_radius()),
         slabs_(split_of(comm_, s, part, support_, options_)),
         local_(part, s, p, time, step, last_dt),
-        link_(comm_, slabs_, s.box, halo_depth(support_), options_.direct_device_buffers) {
+        link_(comm_, slabs_, s.box, halo_depth(support_), options_.direct_device_buffers, options_.overlap) {
     local_.attach(&link_);
   }
   distributed_simulation(const distributed_simulation&) = delete;
@@ -192,6 +195,10 @@ class distributed_simulation {
   std::size_t memory_bytes() const { return local_.memory_bytes() + link_.memory_bytes(); }
   /// True when device buffers go to MPI directly.
   bool passes_device_buffers() const { return link_.passes_device_buffers(); }
+  /// Exchanges of this rank overlapped with its interior work (0 with one rank or overlap off).
+  long overlapped_exchanges() const { return link_.overlapped_exchanges(); }
+  /// Share of this rank's particles computed while the ghosts travelled, at the last evaluation.
+  double interior_share() const { return link_.interior_share(); }
 
  private:
   static decomposition_options validated(decomposition_options o) {

@@ -14,6 +14,10 @@
 /// them, and reductions leave them out. Migrating at every exchange (also between the predictor
 /// and the corrector) keeps every owned particle inside its slab, so the halo needs no skin.
 ///
+/// Overlapped (the default of a decomposed run; core/overlapped_evaluation.hpp): steps 1 and 2
+/// as above, then step 3 is only started (MPI_Ialltoallv) and the simulation computes its
+/// interior before it waits for the ghosts (finish_exchange) and sorts them in.
+///
 /// Buffers are staged through the host unless the MPI is CUDA-aware and the set lives on the
 /// device, in which case device buffers go to MPI directly.
 #pragma once
@@ -79,6 +83,33 @@ struct within_halo_of {
 struct is_zero {
   TWOPHASE_SPH_HOST_DEVICE bool operator()(std::uint8_t x) const { return x == 0; }
 };
+struct is_one {
+  TWOPHASE_SPH_HOST_DEVICE bool operator()(std::uint8_t x) const { return x == 1; }
+};
+/// 1 when the particle's column and the `rings` columns on each side belong to rank `self`
+/// (columns beyond the ends of a non-periodic axis do not exist), else 0.
+template <int Dim, class Real, class View>
+struct mark_interior {
+  View v;
+  neighbours::domain<Dim, Real> box;
+  slab_view<Dim, Real> slabs;
+  int self;
+  int rings;
+  std::uint8_t* interior;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int i) const {
+    const int c = slabs.column_of(box.wrap(load<fields::position>(v, i))[slabs.axis]);
+    std::uint8_t inside = 1;
+    for (int j = -rings; j <= rings; ++j) {
+      int k = c + j;
+      if (k < 0 || k >= slabs.columns) {
+        if (!slabs.periodic) continue;
+        k = ((k % slabs.columns) + slabs.columns) % slabs.columns;
+      }
+      if (slabs.owner_of_column(k) != self) inside = 0;
+    }
+    interior[i] = inside;
+  }
+};
 }  // namespace detail
 
 /// The rank_link of one rank. \tparam Set the simulation's particle_set (any fields; needs
@@ -98,9 +129,11 @@ class halo_exchange final : public rank_link<Set> {
   /// \param box    the simulation domain
   /// \param halo   ghost depth (m): a particle within this distance of another slab is copied there
   /// \param direct_device_buffers pass device buffers to MPI directly when the MPI is CUDA-aware
+  /// \param overlap offer the two-half exchange (start_exchange / finish_exchange) so that the
+  ///        simulation computes its interior while the ghosts travel
   halo_exchange(communicator comm, const slab_decomposition<Dim, Real>& slabs, const neighbours::domain<Dim, Real>& box,
-                double halo, bool direct_device_buffers = true)
-      : comm_(comm), box_(box), halo_(halo) {
+                double halo, bool direct_device_buffers = true, bool overlap = true)
+      : comm_(comm), box_(box), halo_(halo), overlap_(overlap) {
     if (slabs.ranks() != comm_.size())
       throw std::invalid_argument("twophase_sph::mpi::halo_exchange: the split has " + std::to_string(slabs.ranks()) +
                                   " slabs for " + std::to_string(comm_.size()) + " ranks");
@@ -110,6 +143,12 @@ class halo_exchange final : public rank_link<Set> {
   }
   halo_exchange(const halo_exchange&) = delete;
   halo_exchange& operator=(const halo_exchange&) = delete;
+  /// Completes a transfer still in flight (every rank started it, so the wait returns).
+  ~halo_exchange() override {
+    int finalized = 1;
+    MPI_Finalized(&finalized);
+    if (pending_.started && !finalized) MPI_Wait(&pending_.request, MPI_STATUS_IGNORE);
+  }
 
   /// Takes a new split (a rebalance); particles move to their new owners at the next exchange.
   void set_decomposition(const slab_decomposition<Dim, Real>& slabs) {
@@ -120,27 +159,71 @@ class halo_exchange final : public rank_link<Set> {
   const slab_decomposition<Dim, Real>& decomposition() const { return slabs_; }
 
   void exchange(Set& p) override {
-    auto policy = Space::policy(pool_);
-    const int me = comm_.rank(), ranks = comm_.size();
-    // 1. drop the ghosts of the last exchange (a stable compaction: owned order kept)
-    if (ghost_count_ > 0) {
-      index_.resize(std::size_t(p.size()));
-      const auto end = thrust::copy_if(policy, thrust::counting_iterator<std::uint32_t>(0),
-                                       thrust::counting_iterator<std::uint32_t>(std::uint32_t(p.size())),
-                                       ghost_.begin(), index_.begin(), detail::is_zero{});
-      index_.resize(std::size_t(end - index_.begin()));
-      p = p.select(index_);
-      ghost_count_ = 0;
-    }
-    owned_ = p.size();
+    const int ranks = comm_.size();
+    drop_ghosts(p);
     if (ranks > 1) {
-      migrate(p, me, ranks);
-      add_ghosts(p, ranks);
+      migrate(p, comm_.rank(), ranks);
+      std::vector<std::size_t> counts;
+      const Set out = ghost_copies(p, ranks, counts);
+      Set ghosts = send_and_receive(out, counts);
+      ghost_count_ = ghosts.size();
+      if (ghost_count_ > 0) p.append(ghosts);
     }
-    ghost_.resize(std::size_t(p.size()));
-    thrust::fill(policy, ghost_.begin(), ghost_.begin() + owned_, std::uint8_t(0));
-    thrust::fill(policy, ghost_.begin() + owned_, ghost_.end(), std::uint8_t(1));
-    check_launch("mpi::halo_exchange");
+    mark_ghosts(p.size());
+  }
+
+  bool overlaps() const override { return overlap_ && comm_.size() > 1; }
+
+  void start_exchange(Set& p) override {
+    const int ranks = comm_.size();
+    drop_ghosts(p);
+    if (ranks > 1) {
+      migrate(p, comm_.rank(), ranks);
+      std::vector<std::size_t> counts;
+      const Set out = ghost_copies(p, ranks, counts);
+      start_send(out, counts);
+      ++overlapped_;
+    }
+    mark_ghosts(p.size());
+  }
+
+  void split_interior(const Set& p, int count, int rings, index_vector& interior, index_vector& border) override {
+    auto policy = Space::policy(pool_);
+    interior_flag_.resize(std::size_t(count));
+    thrust::for_each(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(count),
+                     detail::mark_interior<Dim, Real, typename Set::view_type>{
+                         const_cast<Set&>(p).view(), box_, slabs_.view(thrust::raw_pointer_cast(first_columns_.data())),
+                         comm_.rank(), rings, thrust::raw_pointer_cast(interior_flag_.data())});
+    interior.resize(std::size_t(count));
+    border.resize(std::size_t(count));
+    const thrust::counting_iterator<std::uint32_t> first(0), last{std::uint32_t(count)};
+    auto end = thrust::copy_if(policy, first, last, interior_flag_.begin(), interior.begin(), detail::is_one{});
+    interior.resize(std::size_t(end - interior.begin()));
+    end = thrust::copy_if(policy, first, last, interior_flag_.begin(), border.begin(), detail::is_zero{});
+    border.resize(std::size_t(end - border.begin()));
+    interior_share_ = count > 0 ? double(interior.size()) / count : 1.0;
+  }
+
+  void progress() override {
+    if (pending_.started) (void)comm_.test(pending_);
+  }
+
+  Set finish_exchange() override {
+    if (!pending_.started) return Set();
+    const std::vector<std::size_t> got = comm_.wait(pending_);
+    if constexpr (!std::is_same_v<Space, memory::host>) {
+      if (!direct_) {
+        recv_.resize(host_recv_.size());
+        thrust::copy(host_recv_.begin(), host_recv_.end(), recv_.begin());
+      }
+    }
+    return unpack_blocks<Set>(recv_, got);
+  }
+
+  void ghosts_appended(int owned, int size) override {
+    owned_ = owned;
+    ghost_count_ = size - owned;
+    mark_ghosts(size);
   }
 
   void follow(const index_vector& permutation) override {
@@ -161,13 +244,17 @@ class halo_exchange final : public rank_link<Set> {
   int ghost_count() const { return ghost_count_; }
   /// Particles this rank has sent to a new owner since it was made.
   long migrated() const { return migrated_; }
+  /// Exchanges done in two halves (overlapped with the interior work) since it was made.
+  long overlapped_exchanges() const { return overlapped_; }
+  /// Share of the owned particles computed before the ghosts arrived, at the last split.
+  double interior_share() const { return interior_share_; }
   /// True when device buffers go to MPI directly (CUDA-aware MPI).
   bool passes_device_buffers() const { return direct_; }
   const communicator& comm() const { return comm_; }
   double halo() const { return halo_; }
   /// Bytes held by the exchange's buffers.
   std::size_t memory_bytes() const {
-    return ghost_.capacity() + reordered_.capacity() + owner_.capacity() * sizeof(int) +
+    return ghost_.capacity() + reordered_.capacity() + interior_flag_.capacity() + owner_.capacity() * sizeof(int) +
            coordinate_.capacity() * sizeof(double) + index_.capacity() * 4 + sorted_owner_.capacity() * sizeof(int) +
            send_.capacity() + recv_.capacity() + host_send_.capacity() + host_recv_.capacity() + pool_.bytes();
   }
@@ -209,8 +296,34 @@ class halo_exchange final : public rank_link<Set> {
     owned_ = p.size();
   }
 
-  /// Appends ghost copies of the neighbours' particles within the halo of this slab.
-  void add_ghosts(Set& p, int ranks) {
+  /// Drops the ghosts of the last exchange (a stable compaction: owned order kept).
+  void drop_ghosts(Set& p) {
+    if (pending_.started) throw std::logic_error("twophase_sph::mpi::halo_exchange: the last exchange was not finished");
+    if (ghost_count_ > 0) {
+      auto policy = Space::policy(pool_);
+      index_.resize(std::size_t(p.size()));
+      const auto end = thrust::copy_if(policy, thrust::counting_iterator<std::uint32_t>(0),
+                                       thrust::counting_iterator<std::uint32_t>(std::uint32_t(p.size())),
+                                       ghost_.begin(), index_.begin(), detail::is_zero{});
+      index_.resize(std::size_t(end - index_.begin()));
+      p = p.select(index_);
+      ghost_count_ = 0;
+    }
+    owned_ = p.size();
+  }
+
+  /// Ghost flags: 0 for particles [0, owned_), 1 for [owned_, size).
+  void mark_ghosts(int size) {
+    auto policy = Space::policy(pool_);
+    ghost_.resize(std::size_t(size));
+    thrust::fill(policy, ghost_.begin(), ghost_.begin() + owned_, std::uint8_t(0));
+    thrust::fill(policy, ghost_.begin() + owned_, ghost_.end(), std::uint8_t(1));
+    check_launch("mpi::halo_exchange");
+  }
+
+  /// The copies of owned particles within the halo of the neighbouring slabs, in blocks of
+  /// `counts[q]` for rank q.
+  Set ghost_copies(Set& p, int ranks, std::vector<std::size_t>& counts) {
     auto policy = Space::policy(pool_);
     const int n = p.size();
     owned_ = n;
@@ -221,7 +334,7 @@ class halo_exchange final : public rank_link<Set> {
                      detail::find_owner<Dim, Real, typename Set::view_type>{
                          p.view(), box_, slabs_.view(thrust::raw_pointer_cast(first_columns_.data())), comm_.rank(),
                          thrust::raw_pointer_cast(owner_.data()), thrust::raw_pointer_cast(coordinate_.data())});
-    std::vector<std::size_t> counts(std::size_t(ranks), 0);
+    counts.assign(std::size_t(ranks), 0);
     index_.resize(std::size_t(n) * neighbours_.size());
     std::size_t filled = 0;
     const auto view = slabs_.view(thrust::raw_pointer_cast(first_columns_.data()));
@@ -235,9 +348,26 @@ class halo_exchange final : public rank_link<Set> {
       filled += got;
     }
     index_.resize(filled);
-    Set ghosts = send_and_receive(p.select(index_), counts);
-    ghost_count_ = ghosts.size();
-    if (ghost_count_ > 0) p.append(ghosts);
+    return p.select(index_);
+  }
+
+  /// Packs `out` (blocks of counts[q] particles for rank q) and starts the exchange.
+  void start_send(const Set& out, const std::vector<std::size_t>& counts) {
+    pack_blocks(out, counts, send_);
+    std::vector<std::size_t> bytes(counts.size());
+    for (std::size_t q = 0; q < counts.size(); ++q) bytes[q] = counts[q] * Set::field_bytes_per_particle();
+    if constexpr (std::is_same_v<Space, memory::host>) {
+      comm_.start_all_to_all(send_.data(), bytes, recv_, pending_);
+    } else {
+      if (direct_) {
+        synchronize();  // the packing kernels must be done before MPI reads the buffer
+        comm_.start_all_to_all(thrust::raw_pointer_cast(send_.data()), bytes, recv_, pending_);
+      } else {
+        host_send_.resize(send_.size());
+        thrust::copy(send_.begin(), send_.end(), host_send_.begin());
+        comm_.start_all_to_all(host_send_.data(), bytes, host_recv_, pending_);
+      }
+    }
   }
 
   /// Number of entries equal to each rank in a sorted vector of ranks.
@@ -280,7 +410,10 @@ class halo_exchange final : public rank_link<Set> {
   communicator comm_;
   neighbours::domain<Dim, Real> box_;
   double halo_;
+  bool overlap_ = true;
   bool direct_ = false;
+  pending_all_to_all pending_;
+  vector_type<std::uint8_t> interior_flag_;
   slab_decomposition<Dim, Real> slabs_;
   std::vector<int> neighbours_;
   vector_type<int> first_columns_;
@@ -292,7 +425,8 @@ class halo_exchange final : public rank_link<Set> {
   thrust::host_vector<char> host_send_, host_recv_;
   memory::scratch_pool<Space> pool_;
   int owned_ = 0, ghost_count_ = 0;
-  long migrated_ = 0;
+  long migrated_ = 0, overlapped_ = 0;
+  double interior_share_ = 0;
 };
 
 }  // namespace twophase_sph::mpi

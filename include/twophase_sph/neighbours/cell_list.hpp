@@ -11,6 +11,7 @@
 #include "twophase_sph/neighbours/cell_order.hpp"
 #include "twophase_sph/neighbours/domain.hpp"
 
+#include <thrust/copy.h>
 #include <thrust/fill.h>
 #include <thrust/find.h>
 #include <thrust/for_each.h>
@@ -87,6 +88,20 @@ struct is_flagged {
   TWOPHASE_SPH_HOST_DEVICE bool operator()(std::uint8_t f) const { return f != 0; }
 };
 
+/// Flags (2) a particle of an appended tail whose cell already holds particles of the set.
+template <int Dim, class Real, class Order>
+struct flag_occupied_cell {
+  cell_grid<Dim, Real> grid;
+  const std::uint32_t* keys;
+  const std::uint32_t* begin;
+  const std::uint32_t* end;
+  std::uint8_t* flag;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int i) const {
+    const unsigned cell = grid.linear_index(Order::template cell<Dim>(keys[i], grid.n));
+    if (begin[cell] != end[cell]) flag[i] = 2;
+  }
+};
+
 }  // namespace detail
 
 /// Builds and owns the cell structure of a particle_set.
@@ -135,21 +150,7 @@ class cell_list {
     permutation_.resize(n);
     thrust::for_each(policy, first, last,
                      detail::compute_keys<Dim, Real, Order, decltype(pv)>{pv, grid_, thrust::raw_pointer_cast(keys_.data())});
-    thrust::sequence(policy, permutation_.begin(), permutation_.end());
-    if (ties_by_id_) {
-      if constexpr (has_field_v<fields::id, Fields>) {
-        wide_keys_.resize(n);
-        thrust::for_each(policy, first, last,
-                         detail::key_and_id<decltype(pv)>{pv, thrust::raw_pointer_cast(keys_.data()),
-                                                          thrust::raw_pointer_cast(wide_keys_.data())});
-        thrust::sort_by_key(policy, wide_keys_.begin(), wide_keys_.end(), permutation_.begin());
-        thrust::transform(policy, wide_keys_.begin(), wide_keys_.end(), keys_.begin(), detail::high_word{});
-      } else {
-        throw std::logic_error("twophase_sph: cell_list::order_ties_by_id needs the id field");
-      }
-    } else {
-      thrust::sort_by_key(policy, keys_.begin(), keys_.end(), permutation_.begin());
-    }
+    sort_keys(pv, keys_, permutation_, n);
     particles.reorder(permutation_);
 
     // 5. cell ranges (empty cells: begin == end == 0)
@@ -164,6 +165,52 @@ class cell_list {
                                                               thrust::raw_pointer_cast(cell_end_.data()), n});
     check_launch("cell_list::build");
     built_for_ = n;
+  }
+
+  /// Appends `tail` (particles of cells that hold none of `particles`, e.g. the ghosts of a
+  /// decomposed run, which lie in other ranks' cell columns) after the particles of the last
+  /// build: wraps and checks the tail as build() does, sorts it by cell key (the same tie rule),
+  /// appends it, and fills its cells' ranges. Every cell then lists its particles in the order a
+  /// build of the concatenated set would give, so neighbour sums are the same bit for bit.
+  /// permutation() still describes the last build (of the particles before the tail).
+  /// 	hrows std::logic_error when build() was not called for `particles`, or when a tail
+  ///         particle lies in a cell that already holds particles of the set.
+  template <class Fields>
+  void append_sorted(particle_set<Dim, Real, Fields, Space>& particles, particle_set<Dim, Real, Fields, Space> tail,
+                     const domain<Dim, Real>& box) {
+    if (particles.size() != built_for_)
+      throw std::logic_error("twophase_sph: cell_list::append_sorted needs a build of the particle set first");
+    const int n0 = particles.size(), m = tail.size();
+    if (m == 0) return;
+    auto policy = Space::policy(scratch_);
+    auto tv = tail.view();
+    const thrust::counting_iterator<int> first(0), last(m);
+    flags_.resize(m);
+    thrust::for_each(policy, first, last,
+                     detail::wrap_and_check<Dim, Real, decltype(tv)>{tv, box, thrust::raw_pointer_cast(flags_.data())});
+    auto bad = thrust::find_if(policy, flags_.begin(), flags_.end(), detail::is_flagged{});
+    if (bad != flags_.end()) report_outside(tail, int(bad - flags_.begin()), box);
+    tail_keys_.resize(m);
+    tail_permutation_.resize(m);
+    thrust::for_each(policy, first, last,
+                     detail::compute_keys<Dim, Real, Order, decltype(tv)>{tv, grid_, thrust::raw_pointer_cast(tail_keys_.data())});
+    thrust::for_each(policy, first, last,
+                     detail::flag_occupied_cell<Dim, Real, Order>{
+                         grid_, thrust::raw_pointer_cast(tail_keys_.data()), thrust::raw_pointer_cast(cell_begin_.data()),
+                         thrust::raw_pointer_cast(cell_end_.data()), thrust::raw_pointer_cast(flags_.data())});
+    if (thrust::find_if(policy, flags_.begin(), flags_.end(), detail::is_flagged{}) != flags_.end())
+      throw std::logic_error("twophase_sph: cell_list::append_sorted: a tail particle lies in a cell of the set");
+    sort_keys(tv, tail_keys_, tail_permutation_, m);
+    tail.reorder(tail_permutation_);
+    particles.append(tail);
+    keys_.resize(std::size_t(n0 + m));
+    thrust::copy(policy, tail_keys_.begin(), tail_keys_.end(), keys_.begin() + n0);
+    thrust::for_each(policy, thrust::counting_iterator<int>(n0), thrust::counting_iterator<int>(n0 + m),
+                     detail::compute_ranges<Dim, Real, Order>{grid_, thrust::raw_pointer_cast(keys_.data()),
+                                                              thrust::raw_pointer_cast(cell_begin_.data()),
+                                                              thrust::raw_pointer_cast(cell_end_.data()), n0 + m});
+    check_launch("cell_list::append_sorted");
+    built_for_ = n0 + m;
   }
 
   /// The neighbour-iteration view over the (sorted) particles of the set last built.
@@ -196,8 +243,9 @@ class cell_list {
 
   /// Bytes held by the cell structure (keys, permutation, flags, cell ranges, sort scratch).
   std::size_t memory_bytes() const {
-    return keys_.capacity() * 4 + wide_keys_.capacity() * 8 + permutation_.capacity() * 4 + flags_.capacity() + cell_begin_.capacity() * 4 +
-           cell_end_.capacity() * 4 + scratch_.bytes();
+    return keys_.capacity() * 4 + wide_keys_.capacity() * 8 + permutation_.capacity() * 4 + flags_.capacity() +
+           cell_begin_.capacity() * 4 + cell_end_.capacity() * 4 + tail_keys_.capacity() * 4 +
+           tail_permutation_.capacity() * 4 + scratch_.bytes();
   }
 
  private:
@@ -224,10 +272,33 @@ class cell_list {
     throw std::runtime_error(os.str());
   }
 
+  /// Sorts `keys` (n cell keys of the particles of view `pv`) and fills `permutation` with the
+  /// gather order; ties broken by id with order_ties_by_id, else by the order the particles came.
+  template <class View>
+  void sort_keys(const View& pv, vector_type<std::uint32_t>& keys, vector_type<std::uint32_t>& permutation, int n) {
+    auto policy = Space::policy(scratch_);
+    thrust::sequence(policy, permutation.begin(), permutation.end());
+    if (ties_by_id_) {
+      if constexpr (has_field_v<fields::id, typename View::fields>) {
+        wide_keys_.resize(std::size_t(n));
+        thrust::for_each(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+                         detail::key_and_id<View>{pv, thrust::raw_pointer_cast(keys.data()),
+                                                  thrust::raw_pointer_cast(wide_keys_.data())});
+        thrust::sort_by_key(policy, wide_keys_.begin(), wide_keys_.end(), permutation.begin());
+        thrust::transform(policy, wide_keys_.begin(), wide_keys_.end(), keys.begin(), detail::high_word{});
+      } else {
+        throw std::logic_error("twophase_sph: cell_list::order_ties_by_id needs the id field");
+      }
+    } else {
+      thrust::sort_by_key(policy, keys.begin(), keys.end(), permutation.begin());
+    }
+  }
+
   cell_grid<Dim, Real> grid_{};
   vector_type<std::uint32_t> keys_, permutation_, cell_begin_, cell_end_;
   vector_type<std::uint8_t> flags_;
   vector_type<std::uint64_t> wide_keys_;  // only with order_ties_by_id
+  vector_type<std::uint32_t> tail_keys_, tail_permutation_;  // only with append_sorted
   bool ties_by_id_ = false;
   memory::scratch_pool<Space> scratch_;  // temporary storage of the sort and the search
   int built_for_ = -1;

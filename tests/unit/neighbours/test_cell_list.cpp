@@ -291,6 +291,87 @@ TEMPLATE_TEST_CASE("cell list reorder keeps every field with its particle", "[ne
   CHECK(std::is_sorted(keys.begin(), keys.end()));
 }
 
+namespace {
+/// An order-sensitive digest of each particle's neighbour sequence by neighbour id (not memory
+/// index, so that two memory layouts of the same particles can be compared).
+template <int Dim, class Real>
+struct id_sequence_digest {
+  nb::cell_list_view<Dim, Real> cells;
+  const std::uint32_t* id;
+  double* digest;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
+    double h = 0;
+    cells.for_each_neighbour(cells.position(a), [&](int b, const tps::vec<Dim, Real>& r, Real) {
+      h = h * 1.000001 + double(id[b]) + 1e-3 * double(r[0]);
+    });
+    digest[id[a]] = h;
+  }
+};
+template <int Dim, class Real, class Set>
+thrust::host_vector<double> digests_by_id(const nb::cell_list<Dim, Real>& cells, Set& p) {
+  thrust::device_vector<double> digest(std::size_t(p.size()));
+  thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(p.size()),
+                   id_sequence_digest<Dim, Real>{cells.view(p),
+                                                 thrust::raw_pointer_cast(p.template component<tps::fields::id>().data()),
+                                                 thrust::raw_pointer_cast(digest.data())});
+  tps::check_device("id_sequence_digest");
+  return thrust::host_vector<double>(digest);
+}
+}  // namespace
+
+TEST_CASE("appending a tail in cells of its own lists neighbours as one build of both does", "[neighbours][cell_list]") {
+  // A decomposed run builds its owned particles, then appends the ghosts (other ranks' cell
+  // columns) with append_sorted: every particle must see the same neighbours in the same
+  // order as after one build of owned + ghosts, bit for bit (order-sensitive digests by id).
+  using D2 = tps::particle_set<2, double, test_fields, tps::memory::host>;
+  nb::domain<2, double> box;
+  box.lo = tps::vec<2, double>(-0.5, -0.5);
+  box.hi = tps::vec<2, double>(0.5, 0.5);
+  box.periodic[0] = true;
+  const double support = 0.124;  // 8 columns of 0.125: owned are columns 0-3, the tail 4-7
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  D2 owned_h, tail_h;
+  std::vector<int> owned_i, tail_i;
+  const int n = 1500;
+  D2 all_h(n);
+  for (int i = 0; i < n; ++i) {
+    const double x = u(rng), y = u(rng);
+    all_h.component<tps::fields::position>(0)[i] = (i % 9 == 0) ? x + 1.0 : x;  // some outside: must wrap
+    all_h.component<tps::fields::position>(1)[i] = y;
+    all_h.component<tps::fields::id>()[i] = std::uint32_t(i);
+    (x < 0 ? owned_i : tail_i).push_back(i);
+  }
+  auto pick = [&](const std::vector<int>& idx) {
+    thrust::host_vector<std::uint32_t> k(idx.begin(), idx.end());
+    return all_h.select(k);
+  };
+  for (bool ties_by_id : {false, true}) {
+    INFO("ties by id " << ties_by_id);
+    nb::cell_list<2, double> once, twice;
+    once.order_ties_by_id(ties_by_id);
+    twice.order_ties_by_id(ties_by_id);
+    tps::particle_set<2, double, test_fields> both(pick(owned_i));
+    both.append(tps::particle_set<2, double, test_fields>(pick(tail_i)));
+    once.build(both, box, support);
+    tps::particle_set<2, double, test_fields> owned(pick(owned_i));
+    twice.build(owned, box, support);
+    twice.append_sorted(owned, tps::particle_set<2, double, test_fields>(pick(tail_i)), box);
+    REQUIRE(owned.size() == n);
+    const auto a = digests_by_id(once, both), b = digests_by_id(twice, owned);
+    int differ = 0;
+    for (int i = 0; i < n; ++i) differ += a[std::size_t(i)] != b[std::size_t(i)];
+    CHECK(differ == 0);
+  }
+  SECTION("a tail particle in a cell of the set is refused") {
+    nb::cell_list<2, double> cells;
+    tps::particle_set<2, double, test_fields> owned(pick(owned_i));
+    cells.build(owned, box, support);
+    CHECK_THROWS_AS(cells.append_sorted(owned, tps::particle_set<2, double, test_fields>(pick(owned_i)), box),
+                    std::logic_error);
+  }
+}
+
 TEST_CASE("cell list refuses bad input with a clear message", "[neighbours][cell_list]") {
   using fields = tps::field_list<tps::fields::position, tps::fields::id>;
   tps::particle_set<2, double, fields, tps::memory::host> host(3);
