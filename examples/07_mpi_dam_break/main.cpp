@@ -52,6 +52,7 @@ struct settings {
   int rebalance_every = 50;
   int axis = 0;  // along the tank (the box's longest axis is the height in 2D: it leaves room above)
   bool ties_by_id = false;
+  bool overlap = true;
   std::string out = "results/mpi_dam_break";
   std::string restart;  // folder holding checkpoint_rNNNN.h5 + checkpoint.ranks
 };
@@ -102,6 +103,7 @@ int run(const settings& s, MPI_Comm comm) {
   tps::mpi::decomposition_options o;
   o.rebalance_every = s.rebalance_every;
   o.axis = s.axis;
+  o.overlap = s.overlap;
   const std::string configuration = "mpi_dam_break/" + std::to_string(Dim) + "D/single_phase<>/float";
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   auto make = [&]() -> std::unique_ptr<dsim_t> {
@@ -193,7 +195,7 @@ int run(const settings& s, MPI_Comm comm) {
        << ",\n  \"dx\": " << s.dx << ",\n  \"steps\": " << sim.step_count() << ",\n  \"t_end\": " << sim.time()
        << ",\n  \"stepping_wall_seconds\": " << slowest << ",\n  \"particle_steps_per_second\": "
        << double(scene.size()) * double(sim.step_count()) / slowest << ",\n  \"particles_migrated\": " << migrated
-       << ",\n  \"ghosts_max_per_rank\": [";
+       << ",\n  \"overlap\": " << (s.overlap ? "true" : "false") << ",\n  \"ghosts_max_per_rank\": [";
     for (std::size_t q = 0; q < ghosts.size(); ++q) js << (q ? ", " : "") << ghosts[q];
     js << "],\n  \"memory_bytes_max_rank\": " << mem_max << ",\n  \"device_system\": \"" << tps::device_system_name()
        << "\"\n}\n";
@@ -216,7 +218,7 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   try {
     settings s;
-    double dim = 2, ties = 0, rebalance = s.rebalance_every, axis = s.axis;
+    double dim = 2, ties = 0, rebalance = s.rebalance_every, axis = s.axis, overlap = 1;
     examples::cli cli("mpi_dam_break", "dam break split over MPI ranks (2D Koshizuka & Oka, 3D SPHERIC test 2)");
     cli.real("dim", dim, 2, 3, "2: 2D dam break, 3: SPHERIC test 2");
     cli.real("dx", s.dx, 1e-4, 0.1, "particle spacing (m)");
@@ -226,11 +228,13 @@ int main(int argc, char** argv) {
     cli.real("axis", axis, -1, 2, "slab axis (-1: the longest axis of the box)");
     cli.real("rebalance-every", rebalance, 0, 1e6, "steps between rebalances by particle count (0: never)");
     cli.real("ties-by-id", ties, 0, 1, "1: order cells by id (results independent of the rank count, bit for bit)");
+    cli.real("overlap", overlap, 0, 1, "1: compute the interior while the ghosts travel, 0: exchange first (same results)");
     cli.text("out", s.out, "output folder");
     cli.text("restart", s.restart, "continue from the checkpoint in this folder (any number of ranks; needs HDF5)");
     cli.parse(argc, argv);
     s.dim = int(dim);
     s.ties_by_id = ties > 0.5;
+    s.overlap = overlap > 0.5;
     s.rebalance_every = int(rebalance);
     s.axis = int(axis);
     if (dim != 2 && dim != 3) throw std::invalid_argument("--dim must be 2 or 3");

@@ -3,6 +3,7 @@
 ///        least-squares lines.
 #pragma once
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -12,9 +13,16 @@
 
 namespace tps_test {
 
+/// The tests/data folder: $TWOPHASE_SPH_TEST_DATA when set (a test binary run away from the
+/// source tree, e.g. prebuilt for the GPU machine), else the source tree's.
+inline std::string test_data_dir() {
+  const char* env = std::getenv("TWOPHASE_SPH_TEST_DATA");
+  return (env && *env) ? std::string(env) : std::string(TWOPHASE_SPH_TEST_DATA_DIR);
+}
+
 /// Rows of a CSV file under tests/data (comment lines start with '#'; the first other line is the header).
 inline std::vector<std::vector<std::string>> read_data_csv(const std::string& name) {
-  const std::string path = std::string(TWOPHASE_SPH_TEST_DATA_DIR) + "/" + name;
+  const std::string path = test_data_dir() + "/" + name;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read test data " + path);
   std::vector<std::vector<std::string>> rows;

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds, on this (GPU-less) machine, the CUDA binaries still owed a GPU run and stages them in
+# .gpubin/ (git-ignored through .git/info/exclude) for the device tool's `carry`, so that a device
+# call spends its minutes running rather than compiling:
+#   scripts/gpu_prebuild.sh            (then: run `bash scripts/gpu_prebuilt_run.sh $OUT 500`, carry [".gpubin"])
+# Same CUDA 13.0 toolkit and sm_90 as the device machine; the CUDA runtime is linked statically.
+# The binaries need the device's own libhdf5_serial.so.103 and libmpi.so.40 (same sonames on
+# Debian 12 and Ubuntu 24.04); gpu_prebuilt_run.sh checks with ldd and says what is missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/local/cuda/bin:$PATH
+build=build/gpu-prebuilt
+gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
+cmake -S . -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA \
+  -DCMAKE_CUDA_ARCHITECTURES=90 -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=ON \
+  -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON > /dev/null
+targets=(validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
+         validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs dam_break_3d_benchmark)
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
+grep -qx '/.gpubin/' .git/info/exclude 2>/dev/null || echo '/.gpubin/' >> .git/info/exclude
+rm -rf .gpubin && mkdir -p .gpubin
+for t in "${targets[@]}"; do
+  f=$(find "$build" -type f -name "$t" -perm -u+x | head -1)
+  [ -n "$f" ] || { echo "gpu_prebuild: $t was not built" >&2; exit 1; }
+  cp "$f" .gpubin/
+done
+git rev-parse HEAD > .gpubin/commit.txt
+git diff --quiet HEAD -- include tests examples benchmarks || echo "(with uncommitted changes)" >> .gpubin/commit.txt
+echo "gpu_prebuild: staged ${#targets[@]} binaries of $(head -1 .gpubin/commit.txt) in .gpubin ($(du -sh .gpubin | cut -f1))"
