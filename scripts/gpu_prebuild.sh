@@ -2,7 +2,8 @@
 # Builds, on this (GPU-less) machine, the CUDA binaries still owed a GPU run and stages them in
 # .gpubin/ (git-ignored through .git/info/exclude) for the device tool's `carry`, so that a device
 # call spends its minutes running rather than compiling:
-#   scripts/gpu_prebuild.sh            (then: run `bash scripts/gpu_prebuilt_run.sh $OUT 500`, carry [".gpubin"])
+#   scripts/gpu_prebuild.sh            (then: run `bash scripts/gpu_prebuilt_run.sh $OUT 500`, carry [".gpubin"];
+#                                       scripts/gpu_profile.sh uses the staged benchmarks too)
 # Same CUDA 13.0 toolkit and sm_90 as the device machine; the CUDA runtime is linked statically.
 # The binaries need the device's own libhdf5_serial.so.103 and libmpi.so.40 (same sonames on
 # Debian 12 and Ubuntu 24.04); gpu_prebuilt_run.sh checks with ldd and says what is missing.
@@ -15,7 +16,8 @@ cmake -S . -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEV
   -DCMAKE_CUDA_ARCHITECTURES=90 -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=ON \
   -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON > /dev/null
 targets=(validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
-         validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs dam_break_3d_benchmark)
+         validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs dam_break_3d_benchmark
+         dam_break_3d_benchmark_batched ceilings_benchmark)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 grep -qx '/.gpubin/' .git/info/exclude 2>/dev/null || echo '/.gpubin/' >> .git/info/exclude
 rm -rf .gpubin && mkdir -p .gpubin

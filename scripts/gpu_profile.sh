@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One GPU call for the performance issue: ceilings, the batched against the unbatched neighbour
 # loop, and an Nsight Compute profile of the rates kernels.
-#   scripts/gpu_profile.sh OUT_DIR [budget_s]      (carry .deps, staged by scripts/stage_deps.sh)
+#   scripts/gpu_profile.sh OUT_DIR [budget_s]      (carry .deps, staged by scripts/stage_deps.sh,
+#                                                   or .gpubin from scripts/gpu_prebuild.sh: no compiling)
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
 # physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
 # rates launch of each physics: speed of light, occupancy, launch statistics, warp states) and
@@ -13,14 +14,19 @@ start=$(date +%s)
 left() { echo $(( budget - ($(date +%s) - start) )); }
 mkdir -p "$out"
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
-gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
-cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
-  -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=OFF \
-  -DTWOPHASE_SPH_ENABLE_EXAMPLES=OFF -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
-cmake --build build/gpu -j"$(nproc)" --target ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched \
-  > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
-echo "== built in $(( $(date +%s) - start )) s"
-bin=build/gpu/benchmarks
+if [ -x .gpubin/ceilings_benchmark ] && [ -x .gpubin/dam_break_3d_benchmark ] && [ -x .gpubin/dam_break_3d_benchmark_batched ]; then
+  bin=.gpubin  # staged by scripts/gpu_prebuild.sh (carry .gpubin): nothing to compile here
+  echo "== prebuilt binaries of $(head -1 .gpubin/commit.txt)"
+else
+  gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
+  cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
+    -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=OFF \
+    -DTWOPHASE_SPH_ENABLE_EXAMPLES=OFF -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
+  cmake --build build/gpu -j"$(nproc)" --target ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched \
+    > "$out/build.log" 2>&1 || { grep -E 'error' -A5 "$out/build.log" | head -60; exit 1; }
+  echo "== built in $(( $(date +%s) - start )) s"
+  bin=build/gpu/benchmarks
+fi
 timeout 60 $bin/ceilings_benchmark --out "$out/ceilings.csv"
 rm -f /tmp/thr_*.csv
 for exe in dam_break_3d_benchmark dam_break_3d_benchmark_batched; do

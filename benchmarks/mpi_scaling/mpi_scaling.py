@@ -44,7 +44,8 @@ def main():
     ap.add_argument("--plot")
     ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--threads", type=int, default=1, help="OpenMP threads per rank")
-    ap.add_argument("--repeats", type=int, default=2, help="runs per point; the fastest is kept (shared machines are noisy)")
+    ap.add_argument("--repeats", type=int, default=2,
+                    help="runs per point, interleaved over the points; the fastest is kept (shared machines are noisy)")
     ap.add_argument("--overlap", default="1", help="comma list of 1 (overlapped exchange) and 0 (exchange first)")
     args = ap.parse_args()
     ranks = [int(p) for p in args.ranks.split(",")]
@@ -53,23 +54,30 @@ def main():
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         overlaps = [int(v) for v in args.overlap.split(",")]
-        for mode in args.modes.split(","):
-            base = None
-            for ov, p in [(ov, p) for ov in overlaps for p in ranks]:
+        points = [(mode, ov, p) for mode in args.modes.split(",") for ov in overlaps for p in ranks]
+        best = {}
+        # repeats outermost: a burst of load on a shared machine then hits every point alike
+        for k in range(args.repeats):
+            for mode, ov, p in points:
                 dx = args.dx if mode == "strong" else args.dx * p ** (-1.0 / args.dim)
-                s = min((run(args.exe, p, args.dim, dx, args.t_end, os.path.join(tmp, f"{mode}{p}_{ov}_{k}"), args.mpiexec,
-                             env, ov) for k in range(args.repeats)), key=lambda r: r["stepping_wall_seconds"])
-                per_step = s["stepping_wall_seconds"] / max(1, s["steps"])
-                if base is None:
-                    base = per_step
-                eff = base / (p * per_step) if mode == "strong" else base / per_step
-                rows.append({"mode": mode, "overlap": ov, "ranks": p, "dim": args.dim, "dx": dx, "particles": s["particles"],
-                             "steps": s["steps"], "stepping_wall_seconds": s["stepping_wall_seconds"],
-                             "seconds_per_step": per_step, "particle_steps_per_second": s["particle_steps_per_second"],
-                             "efficiency": eff, "particles_migrated": s["particles_migrated"],
-                             "ghosts_max": max(s["ghosts_max_per_rank"]),
-                             "memory_bytes_max_rank": s["memory_bytes_max_rank"], "device_system": s["device_system"]})
-                print(f"{mode:6s} overlap {ov} P={p}: N={s['particles']}, {per_step * 1e3:.3f} ms/step, efficiency {eff:.2f}")
+                r = run(args.exe, p, args.dim, dx, args.t_end, os.path.join(tmp, f"{mode}{p}_{ov}_{k}"), args.mpiexec,
+                        env, ov)
+                r["dx"] = dx
+                if (mode, ov, p) not in best or r["stepping_wall_seconds"] < best[(mode, ov, p)]["stepping_wall_seconds"]:
+                    best[(mode, ov, p)] = r
+        base = {}
+        for mode, ov, p in points:
+            s = best[(mode, ov, p)]
+            per_step = s["stepping_wall_seconds"] / max(1, s["steps"])
+            base.setdefault(mode, per_step)
+            eff = base[mode] / (p * per_step) if mode == "strong" else base[mode] / per_step
+            rows.append({"mode": mode, "overlap": ov, "ranks": p, "dim": args.dim, "dx": s["dx"], "particles": s["particles"],
+                         "steps": s["steps"], "stepping_wall_seconds": s["stepping_wall_seconds"],
+                         "seconds_per_step": per_step, "particle_steps_per_second": s["particle_steps_per_second"],
+                         "efficiency": eff, "particles_migrated": s["particles_migrated"],
+                         "ghosts_max": max(s["ghosts_max_per_rank"]),
+                         "memory_bytes_max_rank": s["memory_bytes_max_rank"], "device_system": s["device_system"]})
+            print(f"{mode:6s} overlap {ov} P={p}: N={s['particles']}, {per_step * 1e3:.3f} ms/step, efficiency {eff:.2f}")
     os.makedirs(os.path.dirname(os.path.abspath(args.csv)), exist_ok=True)
     with open(args.csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
