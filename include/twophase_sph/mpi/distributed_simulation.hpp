@@ -2,7 +2,9 @@
 /// \brief One simulation split over the ranks of an MPI communicator: slabs of whole cells
 ///        along one axis, balanced by particle count, with halo exchange and migration before
 ///        every neighbour build (mpi/halo_exchange.hpp) and global reductions for Δt, health
-///        and observables. Host ranks and GPU ranks run the same code.
+///        and observables. Host ranks and GPU ranks run the same code. By default each force
+///        evaluation computes the interior while the ghosts travel
+///        (core/overlapped_evaluation.hpp; decomposition_options::overlap), with the same bits.
 ///
 /// Usage (every rank of `comm` runs the same lines, with the same scene):
 /// \code
