@@ -1,23 +1,30 @@
 #!/usr/bin/env bash
-# Builds, on this (GPU-less) machine, the CUDA binaries still owed a GPU run and stages them in
+# Builds, on this (GPU-less) machine, CUDA binaries still owed a GPU run and stages them in
 # .gpubin/ (git-ignored through .git/info/exclude) for the device tool's `carry`, so that a device
 # call spends its minutes running rather than compiling:
-#   scripts/gpu_prebuild.sh            (then: run `bash scripts/gpu_prebuilt_run.sh $OUT 500`, carry [".gpubin"];
-#                                       scripts/gpu_profile.sh uses the staged benchmarks too)
+#   scripts/gpu_prebuild.sh [validation|profile]     (default validation)
+#     validation: then `bash scripts/gpu_prebuilt_run.sh $OUT 500` there, carry [".gpubin"]
+#     profile:    then `bash scripts/gpu_profile.sh $OUT 500` there, carry [".gpubin"]
+# One set at a time: the carried files and the working tree must stay under the device tool's
+# 64 MiB (the validation set is ~39 MB, the profile set ~22 MB, the tree ~11 MB).
 # Same CUDA 13.0 toolkit and sm_90 as the device machine; the CUDA runtime is linked statically.
 # The binaries need the device's own libhdf5_serial.so.103 and libmpi.so.40 (same sonames on
 # Debian 12 and Ubuntu 24.04); gpu_prebuilt_run.sh checks with ldd and says what is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+set_name=${1:-validation}
+case "$set_name" in
+  validation) targets=(validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
+                       validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs) ;;
+  profile) targets=(ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched) ;;
+  *) echo "gpu_prebuild: unknown set '$set_name' (validation or profile)" >&2; exit 2 ;;
+esac
 export PATH=/usr/local/cuda/bin:$PATH
 build=build/gpu-prebuilt
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 cmake -S . -B "$build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA \
   -DCMAKE_CUDA_ARCHITECTURES=90 -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=ON \
   -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON > /dev/null
-targets=(validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
-         validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs dam_break_3d_benchmark
-         dam_break_3d_benchmark_batched ceilings_benchmark)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
 grep -qx '/.gpubin/' .git/info/exclude 2>/dev/null || echo '/.gpubin/' >> .git/info/exclude
 rm -rf .gpubin && mkdir -p .gpubin
@@ -26,6 +33,9 @@ for t in "${targets[@]}"; do
   [ -n "$f" ] || { echo "gpu_prebuild: $t was not built" >&2; exit 1; }
   cp "$f" .gpubin/
 done
-git rev-parse HEAD > .gpubin/commit.txt
+{ git rev-parse HEAD; echo "set: $set_name"; } > .gpubin/commit.txt
 git diff --quiet HEAD -- include tests examples benchmarks || echo "(with uncommitted changes)" >> .gpubin/commit.txt
-echo "gpu_prebuild: staged ${#targets[@]} binaries of $(head -1 .gpubin/commit.txt) in .gpubin ($(du -sh .gpubin | cut -f1))"
+tree_mb=$(( $(git ls-files -z | xargs -0 du -cb 2>/dev/null | tail -1 | cut -f1) / 1048576 ))
+bin_mb=$(( $(du -sb .gpubin | cut -f1) / 1048576 ))
+echo "gpu_prebuild: staged the $set_name set (${#targets[@]} binaries of $(head -1 .gpubin/commit.txt)) in .gpubin: $bin_mb MiB + $tree_mb MiB of tree"
+[ $(( bin_mb + tree_mb )) -lt 62 ] || echo "gpu_prebuild: WARNING: over the device tool's 64 MiB; carry fewer binaries" >&2

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs, on the GPU machine, the binaries scripts/gpu_prebuild.sh staged in .gpubin (carry it):
+# Runs, on the GPU machine, the binaries `scripts/gpu_prebuild.sh validation` staged in .gpubin (carry it):
 #   bash scripts/gpu_prebuilt_run.sh OUT_DIR [budget_s]
 # In priority order, each under a time limit, logs written as they go (a cut-off call still
 # brings back what finished):
@@ -22,6 +22,7 @@ missing=$(for f in .gpubin/*; do [ -x "$f" ] && ldd "$f" | grep "not found"; don
 export OMP_NUM_THREADS=1 TWOPHASE_SPH_TEST_DATA="$PWD/tests/data"
 b=.gpubin
 line="stdbuf -oL -eL"   # line-buffered logs: a cut-off run keeps what it printed
+[ -x $b/validation_test_settling_column ] || { echo "no validation set in .gpubin: run scripts/gpu_prebuild.sh validation here"; exit 1; }
 # 1
 (timeout $(( $(left) - 20 )) stdbuf -oL $b/spheric_test2_3d --dx 0.02 --data tests/data/kleefsman_2005_heights.csv \
    --out "$out/spheric_dx002" > "$out/spheric.log" 2>&1; echo "== spheric rc=$? at $(( $(date +%s) - start )) s" >> "$out/spheric.log") &
