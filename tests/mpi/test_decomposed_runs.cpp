@@ -233,6 +233,48 @@ TEST_CASE("overlapping the halo exchange with the interior changes no bit of the
   }
 }
 
+// Slabs along a periodic axis: a rank's ghosts come from both ends (with two ranks, from the
+// same rank on both sides), the interior test wraps, and particles migrate through the wrap.
+TEST_CASE("a periodic channel split along its periodic axis equals the single-process run", "[mpi][periodic]") {
+  using physics = tps::single_phase<tps::viscosity<tps::closures::laminar_morris>>;
+  using sim_t = tps::simulation<2, double, physics, tps::memory::device>;
+  using dsim = tps::mpi::distributed_simulation<2, double, physics, tps::memory::device>;
+  // the water starts as a plug at U0 (Mach 0.1) that the walls and the body force then shape
+  const double L = 1e-3, nu = 1e-6, F = 1.0, dx = L / 20, U0 = 0.5;
+  auto scene = tps::scenes::poiseuille_channel_2d<double>(L, 40 * dx, dx);  // 15 cell columns
+  REQUIRE(scene.box.periodic[0]);
+  for (int i = 0; i < scene.size(); ++i)
+    if (scene.kind[std::size_t(i)] == 0) scene.velocity[std::size_t(i)] = tps::vec<2, double>(U0, 0);
+  sim_t::parameters p;
+  p.viscosity.nu = nu;
+  p.body_force = tps::vec<2, double>(F, 0);
+  p.eos.c0 = 10 * U0;
+  p.order_ties_by_id = true;
+  // Δt ≈ 0.2 h / (c0 + U0): 300 steps move the plug about 300 · 0.2 · 1.3 dx / 11 ≈ 7 dx, more
+  // than two cell columns, through slab borders and, for the last slab, through the wrap
+  const int steps = 300;
+  for (const bool overlap : {true, false}) {
+    INFO("overlap " << overlap);
+    tps::mpi::decomposition_options o;
+    o.axis = 0;
+    o.overlap = overlap;
+    dsim d(MPI_COMM_WORLD, scene, p, o);
+    const double mass0 = d.observe().mass;
+    for (int i = 0; i < steps; ++i) d.step();
+    CHECK(std::abs(d.observe().mass / mass0 - 1) <= kConservationTol);
+    const long migrated = d.migrated_total();
+    if (world_size() > 1) CHECK(migrated > 0);
+    const auto all = d.gather();
+    if (is_root()) {
+      sim_t ref(scene, p);
+      for (int i = 0; i < steps; ++i) ref.step();
+      CHECK(d.time() == ref.time());
+      REQUIRE(ids_are_each_once(all, scene.size()));
+      CHECK(first_difference(all, sorted_by_id(ref)) == "");
+    }
+  }
+}
+
 TEST_CASE("a decomposed settling column equals the single-process run and keeps its sediment", "[mpi][settling]") {
   const auto scene = settling_column();
   const auto p = sand_params();
