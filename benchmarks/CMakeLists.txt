@@ -21,9 +21,12 @@ endif()
 add_executable(accuracy_benchmark)
 twophase_sph_target_sources(accuracy_benchmark accuracy/accuracy_benchmark.cpp)
 target_link_libraries(accuracy_benchmark PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
+# the dam-break case reads Martin & Moyce's table from tests/data ($TWOPHASE_SPH_TEST_DATA overrides)
+target_compile_definitions(accuracy_benchmark PRIVATE TWOPHASE_SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 if(TWOPHASE_SPH_ENABLE_TESTS)
   add_test(NAME benchmark_accuracy_smoke
-           COMMAND accuracy_benchmark --cases poiseuille --resolutions 10 --h-over-dx 1.3
+           COMMAND accuracy_benchmark --cases poiseuille,dam_break --resolutions 10 --h-over-dx 1.3
+                   --integrators predictor_corrector,symplectic
                    --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke.csv)
   set_tests_properties(benchmark_accuracy_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 endif()

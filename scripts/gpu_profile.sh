@@ -29,12 +29,18 @@ else
 fi
 timeout 60 $bin/ceilings_benchmark --out "$out/ceilings.csv"
 rm -f /tmp/thr_*.csv
-for exe in dam_break_3d_benchmark dam_break_3d_benchmark_batched; do
+exes=(dam_break_3d_benchmark dam_break_3d_benchmark_batched)
+# any other build staged beside them as dam_break_3d_benchmark_<variant> runs too (rows suffixed _<variant>)
+for f in $bin/dam_break_3d_benchmark_*; do
+  v=$(basename "$f"); [ "$v" = dam_break_3d_benchmark_batched ] || exes+=("$v")
+done
+for exe in "${exes[@]}"; do
+  suffix=${exe#dam_break_3d_benchmark}
   for v in "base 0" "two_phase 0.1" "two_phase_full 0.1"; do set -- $v
     [ "$(left)" -lt 120 ] && break
     timeout 90 $bin/$exe --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 \
       --out /tmp/thr_${exe}_$1.csv 2>&1 | grep -v "^wrote"
-    [ "$exe" = dam_break_3d_benchmark_batched ] && sed -i "2,\$ s/,$1,/,$1_batched,/" /tmp/thr_${exe}_$1.csv
+    [ -n "$suffix" ] && sed -i "2,\$ s/,$1,/,$1$suffix,/" /tmp/thr_${exe}_$1.csv
   done
 done
 { head -1 -q /tmp/thr_*.csv | head -1; tail -q -n +2 /tmp/thr_*.csv; } > "$out/throughput.csv"

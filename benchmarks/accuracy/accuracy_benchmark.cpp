@@ -9,15 +9,22 @@
 //                over the centre-line speed
 //   hydrostatic  single-phase water at rest in a 2-D tank (H = 0.2 m) for 1 s; max over height bins
 //                of |p̄ − ρ g (H_s − z)| / (ρ g H), bins averaged over the last 0.25 s
+//   dam_break    single-phase 2-D dam break, column a × 2a (a = 0.146 m, Koshizuka & Oka's tank) to
+//                T = t √(2g/a) = 2.95; relative error of the surge-front speed dZ/dT (least squares
+//                over 1.1 ≤ T ≤ 2.9) against Martin & Moyce (1952) Table 2 (tests/data, 1.242): the
+//                measure of tests/validation/test_dam_break_2d.cpp
 // Knobs (comma-separated lists; every combination is run):
 //   --resolutions  particles per reference length (settling: per 0.4 m bump; Poiseuille: across
-//                  the channel; hydrostatic: over the depth)      [20,40]
+//                  the channel; hydrostatic: over the depth; dam break: across the column a) [20,40]
 //   --h-over-dx    [1.3,2.0]       --cfl [0.2]      --precision float,double [double]
 //   --kernels      wendland_c2,quintic_spline [wendland_c2]
 //   --filter-period (settling only: mixture Shepard period, 0 = off) [10]
+//   --integrators  predictor_corrector,symplectic [predictor_corrector] (single-phase cases; the
+//                  two-phase model has one integrator, the predictor-corrector with exact drag)
 //   --out F        CSV file [accuracy_benchmark.csv]
 // Plot: benchmarks/accuracy/plot_accuracy.py F (error against wall time per case, Pareto front).
 #include "../../tests/support/settling_characteristics.hpp"
+#include "../../tests/validation/validation_support.hpp"
 
 #include <twophase_sph/kernels/quintic_spline.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
@@ -46,6 +53,7 @@ struct setting {
   int resolution = 20;
   double h_over_dx = 1.3, cfl = 0.2;
   int filter_period = 10;
+  std::string integrator = "predictor_corrector";
 };
 struct outcome {
   long particles = 0, steps = 0;
@@ -105,10 +113,10 @@ double poiseuille_series(double z, double t, double L, double nu, double F) {
   return u;
 }
 
-template <class Real, template <int, class> class Kernel>
+template <class Real, template <int, class> class Kernel, class Integrator>
 outcome poiseuille(const setting& s) {
   using physics = tps::single_phase<tps::kernel<Kernel>, tps::viscosity<tps::closures::laminar_morris>,
-                                    tps::density_diffusion<tps::closures::no_density_diffusion>>;
+                                    tps::density_diffusion<tps::closures::no_density_diffusion>, tps::integrator<Integrator>>;
   using sim_t = tps::simulation<2, Real, physics>;
   const double L = 1e-3, nu = 1e-6, F = 1e-4, dx = L / s.resolution, u_max = F * L * L / (8 * nu);
   typename sim_t::parameters p;
@@ -133,9 +141,9 @@ outcome poiseuille(const setting& s) {
   return o;
 }
 
-template <class Real, template <int, class> class Kernel>
+template <class Real, template <int, class> class Kernel, class Integrator>
 outcome hydrostatic(const setting& s) {
-  using sim_t = tps::simulation<2, Real, tps::single_phase<tps::kernel<Kernel>>>;
+  using sim_t = tps::simulation<2, Real, tps::single_phase<tps::kernel<Kernel>, tps::integrator<Integrator>>>;
   const double g = 9.81, rho0 = 1000, H = 0.2, dx = H / s.resolution;
   tps::scenes::tank_geometry<Real> geo;
   geo.dx = Real(dx);
@@ -176,12 +184,63 @@ outcome hydrostatic(const setting& s) {
   return o;
 }
 
+/// The surge-front speed of Martin & Moyce (1952) Table 2 (n² = 2, a = 2.25 in), fitted as in
+/// tests/validation/test_dam_break_2d.cpp.
+double martin_moyce_front_speed() {
+  std::vector<double> T, Z;
+  for (const auto& r : tps_test::read_data_csv("martin_moyce_1952_surge_front.csv"))
+    if (r.size() > 4 && r[0] == "mm1952_table2_n2_2_a2.25in") T.push_back(std::stod(r[3])), Z.push_back(std::stod(r[4]));
+  if (T.size() != 15)
+    throw std::runtime_error("martin_moyce_1952_surge_front.csv: expected the 15 rows of Table 2, found " +
+                             std::to_string(T.size()) + " (set TWOPHASE_SPH_TEST_DATA to the tests/data folder)");
+  return tps_test::fit_line(T, Z, 1.1, 2.9).first;
+}
+
+template <class Real, template <int, class> class Kernel, class Integrator>
+outcome dam_break(const setting& s) {
+  using sim_t = tps::simulation<2, Real, tps::single_phase<tps::kernel<Kernel>, tps::integrator<Integrator>>>;
+  const double a = 0.146, g = 9.81;
+  tps::scenes::tank_geometry<Real> geo;
+  geo.dx = Real(a / s.resolution);
+  geo.water_length = Real(a), geo.water_height = Real(2 * a), geo.tank_length = Real(4 * a), geo.tank_height = Real(4 * a);
+  geo.wall_layers = int(std::ceil(Kernel<2, double>(s.h_over_dx * a / s.resolution).support_radius() * s.resolution / a)) + 1;
+  typename sim_t::parameters p;
+  p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
+  p.eos.c0 = Real(10 * std::sqrt(2 * g * 2 * a));
+  p.viscosity.alpha = Real(0.1);
+  sim_t sim(tps::scenes::water_column_in_tank<2, Real>(geo), p);
+  const double scale = std::sqrt(2 * g / a), speed_exp = martin_moyce_front_speed();
+  std::vector<double> T, Z;
+  double next = 0;
+  outcome o;
+  o.particles = sim.particles().size();
+  o.wall = timed([&] {
+    sim.run_until(Real(2.95 / scale), [&](const sim_t& m) {
+      if (double(m.time()) < next) return;
+      T.push_back(double(m.time()) * scale), Z.push_back(double(m.observe().front) / a);
+      next += 0.02 / scale;
+    });
+  });
+  o.steps = sim.step_count();
+  o.error = std::abs(tps_test::fit_line(T, Z, 1.1, 2.9).first - speed_exp) / speed_exp;
+  o.metric = "relative error of the surge-front speed vs Martin & Moyce 1952 Table 2";
+  return o;
+}
+
+template <class Real, template <int, class> class Kernel, class Integrator>
+outcome run_single_phase_case(const setting& s) {
+  if (s.case_name == "poiseuille") return poiseuille<Real, Kernel, Integrator>(s);
+  if (s.case_name == "hydrostatic") return hydrostatic<Real, Kernel, Integrator>(s);
+  if (s.case_name == "dam_break") return dam_break<Real, Kernel, Integrator>(s);
+  throw std::invalid_argument("--cases takes settling, poiseuille, hydrostatic, dam_break (got " + s.case_name + ")");
+}
+
 template <class Real, template <int, class> class Kernel>
 outcome run_case(const setting& s) {
   if (s.case_name == "settling") return settling<Real, Kernel>(s);
-  if (s.case_name == "poiseuille") return poiseuille<Real, Kernel>(s);
-  if (s.case_name == "hydrostatic") return hydrostatic<Real, Kernel>(s);
-  throw std::invalid_argument("--cases takes settling, poiseuille, hydrostatic (got " + s.case_name + ")");
+  if (s.integrator == "predictor_corrector") return run_single_phase_case<Real, Kernel, tps::integrators::predictor_corrector>(s);
+  if (s.integrator == "symplectic") return run_single_phase_case<Real, Kernel, tps::integrators::symplectic>(s);
+  throw std::invalid_argument("--integrators takes predictor_corrector, symplectic (got " + s.integrator + ")");
 }
 
 template <class T>
@@ -198,8 +257,8 @@ std::vector<T> parse(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::vector<std::string> cases = {"settling", "poiseuille", "hydrostatic"}, kernels = {"wendland_c2"},
-                           precisions = {"double"};
+  std::vector<std::string> cases = {"settling", "poiseuille", "hydrostatic", "dam_break"}, kernels = {"wendland_c2"},
+                           precisions = {"double"}, integrators = {"predictor_corrector"};
   std::vector<int> resolutions = {20, 40}, filters = {10};
   std::vector<double> ratios = {1.3, 2.0}, cfls = {0.2};
   std::string out = "accuracy_benchmark.csv";
@@ -212,6 +271,7 @@ int main(int argc, char** argv) try {
     else if (k == "--precision") precisions = parse<std::string>(v);
     else if (k == "--kernels") kernels = parse<std::string>(v);
     else if (k == "--filter-period") filters = parse<int>(v);
+    else if (k == "--integrators") integrators = parse<std::string>(v);
     else if (k == "--out") out = v;
     else throw std::invalid_argument("unknown argument " + k + " (see the file comment)");
   }
@@ -221,7 +281,7 @@ int main(int argc, char** argv) try {
     if (!(c > 0 && c <= 0.5)) throw std::invalid_argument("--cfl: each must be in (0, 0.5]");
   std::ofstream csv(out);
   if (!csv) throw std::runtime_error("cannot write " + out);
-  csv << "case,resolution,h_over_dx,kernel,precision,cfl,filter_period,backend,card,particles,steps,wall_s,"
+  csv << "case,resolution,h_over_dx,kernel,precision,cfl,filter_period,integrator,backend,card,particles,steps,wall_s,"
          "particle_steps_per_s,error,metric\n";
   for (const auto& c : cases)
     for (int r : resolutions)
@@ -229,8 +289,9 @@ int main(int argc, char** argv) try {
         for (const auto& k : kernels)
           for (const auto& pr : precisions)
             for (double cf : cfls)
-              for (int fp : (c == "settling" ? filters : std::vector<int>{0})) {
-                const setting s{c, k, pr, r, q, cf, fp};
+              for (int fp : (c == "settling" ? filters : std::vector<int>{0}))
+                for (const auto& in : (c == "settling" ? std::vector<std::string>{"predictor_corrector"} : integrators)) {
+                const setting s{c, k, pr, r, q, cf, fp, in};
                 outcome o;
                 auto pick = [&](auto real_tag) {
                   using Real = decltype(real_tag);
@@ -241,13 +302,13 @@ int main(int argc, char** argv) try {
                 if (pr == "float") o = pick(float{});
                 else if (pr == "double") o = pick(double{});
                 else throw std::invalid_argument("--precision takes float, double");
-                csv << c << ',' << r << ',' << q << ',' << k << ',' << pr << ',' << cf << ',' << fp << ','
+                csv << c << ',' << r << ',' << q << ',' << k << ',' << pr << ',' << cf << ',' << fp << ',' << in << ','
                     << tps::device_system_name() << ",\"" << tps::device_name() << "\"," << o.particles << ','
                     << o.steps << ',' << o.wall << ',' << double(o.particles) * o.steps / o.wall << ',' << o.error
                     << ",\"" << o.metric << "\"\n"
                     << std::flush;
-                std::printf("%-11s res %3d h/dx %.1f %-14s %-6s cfl %.2f filter %2d: N %6ld, %6ld steps, %8.2f s, error %.4g\n",
-                            c.c_str(), r, q, k.c_str(), pr.c_str(), cf, fp, o.particles, o.steps, o.wall, o.error);
+                std::printf("%-11s res %3d h/dx %.1f %-14s %-6s cfl %.2f filter %2d %-19s: N %6ld, %6ld steps, %8.2f s, error %.4g\n",
+                            c.c_str(), r, q, k.c_str(), pr.c_str(), cf, fp, in.c_str(), o.particles, o.steps, o.wall, o.error);
                 std::fflush(stdout);
               }
   std::cout << "wrote " << out << "\n";

@@ -32,6 +32,12 @@
 #define TWOPHASE_SPH_NEIGHBOUR_BATCH 0
 #endif
 
+/// 1: for_each_candidate visits the cells of a row along x that follow each other in memory as one
+/// range (see there); 0: cell by cell. Same candidates in the same order either way.
+#ifndef TWOPHASE_SPH_MERGED_ROWS
+#define TWOPHASE_SPH_MERGED_ROWS 1
+#endif
+
 namespace twophase_sph::neighbours {
 
 template <int Dim, class Real>
@@ -48,36 +54,73 @@ struct cell_list_view {
     return p;
   }
 
-  /// Calls fn(b, r_ab, r2) for every candidate b in the 3^Dim cells around x_a (no distance test).
+  /// Calls fn(b, r_ab, r2) for every candidate b in the 3^Dim cells around x_a (no distance test),
+  /// cell by cell in the order (z, y, x) of the offsets and, inside a cell, in memory order.
+  ///
+  /// With TWOPHASE_SPH_MERGED_ROWS (the default), the three cells of a row along x whose particle
+  /// ranges follow each other in memory (linear order, no appended ghosts between them) are
+  /// visited as one range: 3^(Dim−1) loops instead of 3^Dim, the same candidates in the same
+  /// order (so bit-identical sums); cells that are not adjacent in memory (Morton order, ghosts
+  /// appended by the halo exchange, a periodic wrap along x) stay separate ranges.
   template <class Fn>
   TWOPHASE_SPH_FORCEINLINE void for_each_candidate(const vec<Dim, Real>& x_a, Fn&& fn) const {
     const ivec<Dim> ca = grid.cell_of(x_a);
     constexpr int zlo = Dim == 3 ? -1 : 0, zhi = Dim == 3 ? 1 : 0;
     for (int oz = zlo; oz <= zhi; ++oz) {
       for (int oy = -1; oy <= 1; ++oy) {
-        for (int ox = -1; ox <= 1; ++ox) {
-          const int off[3] = {ox, oy, oz};
-          ivec<Dim> cb;
-          Real shift[Dim];
-          bool inside = true;
-          for (int d = 0; d < Dim; ++d) {
-            int c = ca[d] + off[d];
-            shift[d] = Real(0);
-            if (c < 0) {
-              if (!grid.box.periodic[d]) { inside = false; break; }
-              c += grid.n[d];
-              shift[d] = grid.box.length(d);  // b's image sits one period below: r_ab grows by L
-            } else if (c >= grid.n[d]) {
-              if (!grid.box.periodic[d]) { inside = false; break; }
-              c -= grid.n[d];
-              shift[d] = -grid.box.length(d);
-            }
-            cb[d] = c;
+        // the row's cells along y and z (the same for its three x cells)
+        ivec<Dim> cb;
+        Real shift[Dim];
+        bool inside = true;
+        const int off[3] = {0, oy, oz};
+        for (int d = 1; d < Dim; ++d) {
+          int c = ca[d] + off[d];
+          shift[d] = Real(0);
+          if (c < 0) {
+            if (!grid.box.periodic[d]) { inside = false; break; }
+            c += grid.n[d];
+            shift[d] = grid.box.length(d);  // b's image sits one period below: r_ab grows by L
+          } else if (c >= grid.n[d]) {
+            if (!grid.box.periodic[d]) { inside = false; break; }
+            c -= grid.n[d];
+            shift[d] = -grid.box.length(d);
           }
-          if (!inside) continue;
+          cb[d] = c;
+        }
+        if (!inside) continue;
+        // up to three ranges along x, merged where one ends where the next begins
+        std::uint32_t seg_begin[3], seg_end[3];
+        Real seg_shift[3];
+        int segments = 0;
+        for (int ox = -1; ox <= 1; ++ox) {
+          int c = ca[0] + ox;
+          Real sx = Real(0);
+          if (c < 0) {
+            if (!grid.box.periodic[0]) continue;
+            c += grid.n[0];
+            sx = grid.box.length(0);
+          } else if (c >= grid.n[0]) {
+            if (!grid.box.periodic[0]) continue;
+            c -= grid.n[0];
+            sx = -grid.box.length(0);
+          }
+          cb[0] = c;
           const unsigned cell = grid.linear_index(cb);
-          const std::uint32_t end = cell_end[cell];
-          for (std::uint32_t b = cell_begin[cell]; b < end; ++b) {
+          const std::uint32_t b0 = cell_begin[cell], e0 = cell_end[cell];
+          if (b0 >= e0) continue;
+#if TWOPHASE_SPH_MERGED_ROWS
+          if (segments > 0 && seg_end[segments - 1] == b0 && seg_shift[segments - 1] == sx) {
+            seg_end[segments - 1] = e0;
+            continue;
+          }
+#endif
+          seg_begin[segments] = b0, seg_end[segments] = e0, seg_shift[segments] = sx;
+          ++segments;
+        }
+        for (int s = 0; s < segments; ++s) {
+          shift[0] = seg_shift[s];
+          const std::uint32_t end = seg_end[s];
+          for (std::uint32_t b = seg_begin[s]; b < end; ++b) {
             vec<Dim, Real> r_ab;
             for (int d = 0; d < Dim; ++d) r_ab[d] = (x_a[d] - x[d][b]) + shift[d];
             fn(int(b), r_ab, norm2<Dim, Real>(r_ab));

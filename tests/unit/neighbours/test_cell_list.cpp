@@ -77,6 +77,50 @@ struct sequence_digest {
   }
 };
 
+/// The same digest through a plain cell-by-cell loop over the 3^Dim cells (the visiting order
+/// for_each_candidate documents), written here independently of cell_list_view.
+template <int Dim, class Real>
+struct cell_by_cell_digest {
+  nb::cell_list_view<Dim, Real> cells;
+  double* digest;
+  int* count;
+  TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
+    const auto x_a = cells.position(a);
+    const auto ca = cells.grid.cell_of(x_a);
+    double h = 0;
+    int c = 0;
+    int span = 1;
+    for (int d = 0; d < Dim; ++d) span *= 3;
+    for (int k = 0; k < span; ++k) {  // k = (ox + 1) + 3 (oy + 1) + 9 (oz + 1): x fastest
+      tps::ivec<Dim> cb;
+      Real shift[Dim];
+      bool inside = true;
+      for (int d = 0, code = k; d < Dim; ++d, code /= 3) {
+        int i = ca[d] + code % 3 - 1;
+        shift[d] = Real(0);
+        if (i < 0 || i >= cells.grid.n[d]) {
+          if (!cells.grid.box.periodic[d]) inside = false;
+          shift[d] = i < 0 ? cells.grid.box.length(d) : -cells.grid.box.length(d);
+          i += i < 0 ? cells.grid.n[d] : -cells.grid.n[d];
+        }
+        cb[d] = i;
+      }
+      if (!inside) continue;
+      const unsigned cell = cells.grid.linear_index(cb);
+      for (std::uint32_t b = cells.cell_begin[cell]; b < cells.cell_end[cell]; ++b) {
+        tps::vec<Dim, Real> r;
+        for (int d = 0; d < Dim; ++d) r[d] = (x_a[d] - cells.x[d][b]) + shift[d];
+        const Real r2 = tps::norm2<Dim, Real>(r);
+        if (!(r2 < cells.support2)) continue;
+        h = h * 1.000001 + double(b) + 1e-3 * double(r[0]) + 1e-4 * double(r2);
+        ++c;
+      }
+    }
+    digest[a] = h;
+    count[a] = c;
+  }
+};
+
 using pair_record = std::tuple<std::uint32_t, std::uint32_t, std::vector<double>>;  // id_a, id_b, r_ab
 
 template <int Dim, class Real>
@@ -246,6 +290,55 @@ TEMPLATE_TEST_CASE("batched neighbour visits keep the candidate order exactly", 
   for (const auto* other : {&b1, &b5, &b8, &b64}) {
     CHECK(other->second == plain.second);
     CHECK(other->first == plain.first);
+  }
+}
+
+TEMPLATE_TEST_CASE("merged row ranges visit the neighbours cell by cell, in order", "[neighbours][cell_list]",
+                   (cfg<2, double, nb::linear_order>), (cfg<3, float, nb::linear_order>),
+                   (cfg<3, double, nb::morton_order>)) {
+  // for_each_candidate visits the cells of a row along x that follow each other in memory as one
+  // range (TWOPHASE_SPH_MERGED_ROWS): the neighbours and their order must be those of a plain
+  // cell-by-cell loop, bit for bit (order-sensitive digests, no tolerance), with empty cells,
+  // a periodic x axis (the wrapped cell must stay a range of its own) and Morton order (no merge).
+  constexpr int D = TestType::dim;
+  using R = typename TestType::real;
+  const int n = D == 2 ? 900 : 1500;
+  for (bool periodic_x : {false, true}) {
+    INFO("periodic x " << periodic_x);
+    nb::domain<D, R> box;
+    for (int d = 0; d < D; ++d) {
+      box.lo[d] = R(-0.5);
+      box.hi[d] = R(0.5);
+      box.periodic[d] = periodic_x && d == 0;
+    }
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    tps::particle_set<D, R, test_fields, tps::memory::host> host(n);
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) {
+        double v = u(rng);
+        if (d == 1 && i % 3 == 0) v = -0.5 + 0.1 * (v + 0.5);  // crowded rows beside empty cells
+        if (d == 0 && i % 5 == 0) v = 0.3 + 0.2 * (v + 0.5);
+        host.template component<tps::fields::position>(d)[i] = R(v);
+      }
+    tps::particle_set<D, R, test_fields> particles(host);
+    nb::cell_list<D, R, typename TestType::order> cells;
+    cells.build(particles, box, R(0.124));
+    const auto view = cells.view(particles);
+    thrust::device_vector<double> dv(n), dr(n);
+    thrust::device_vector<int> cv(n), cr(n);
+    thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+                     sequence_digest<D, R, 0>{view, thrust::raw_pointer_cast(dv.data()), thrust::raw_pointer_cast(cv.data())});
+    thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+                     cell_by_cell_digest<D, R>{view, thrust::raw_pointer_cast(dr.data()), thrust::raw_pointer_cast(cr.data())});
+    tps::check_device("cell_by_cell_digest");
+    const thrust::host_vector<int> count_view(cv), count_ref(cr);
+    const thrust::host_vector<double> digest_view(dv), digest_ref(dr);
+    long total = 0;
+    for (int a = 0; a < n; ++a) total += count_ref[a];
+    REQUIRE(total > 10 * n);  // the test has teeth: many neighbours across row boundaries
+    CHECK(count_view == count_ref);
+    CHECK(digest_view == digest_ref);
   }
 }
 
