@@ -6,13 +6,15 @@
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
 # physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
 # rates launch of each physics: speed of light, occupancy, launch statistics, warp states) and
-# roofline.md (benchmarks/roofline/roofline.py on the two CSVs, when python3 is there).
+# roofline.md (benchmarks/roofline/roofline.py on the two CSVs, when python3 is there), and
+# accuracy_gpu.csv (accuracy_benchmark, float, when staged and time is left).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/gpu-out}; budget=${2:-540}
 start=$(date +%s)
 left() { echo $(( budget - ($(date +%s) - start) )); }
 mkdir -p "$out"
+export TWOPHASE_SPH_TEST_DATA="$PWD/tests/data"  # the accuracy benchmark reads the dam-break data there
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
 if [ -x .gpubin/ceilings_benchmark ] && [ -x .gpubin/dam_break_3d_benchmark ] && [ -x .gpubin/dam_break_3d_benchmark_batched ]; then
   bin=.gpubin  # staged by scripts/gpu_prebuild.sh (carry .gpubin): nothing to compile here
@@ -55,6 +57,12 @@ if command -v ncu >/dev/null && [ "$(left)" -gt 90 ]; then
     echo "== ncu $ph rc=$? at $(( $(date +%s) - start )) s"
   done
   cat /tmp/ncu_*.csv > "$out/ncu_rates.csv"; tail -5 /tmp/ncu_*.err
+fi
+if [ -x $bin/accuracy_benchmark ] && [ "$(left)" -gt 60 ]; then
+  # run time against error on the GPU, cheapest settings first (rows are written as they finish)
+  timeout $(( $(left) - 30 )) $bin/accuracy_benchmark --cases poiseuille,dam_break,hydrostatic,settling \
+    --resolutions 20,40 --h-over-dx 1.3,2.0 --precision float --out "$out/accuracy_gpu.csv" 2>&1 | tail -20
+  echo "== accuracy rc=$? at $(( $(date +%s) - start )) s"
 fi
 python3 benchmarks/roofline/roofline.py --bench "$out/throughput.csv" --ceilings "$out/ceilings.csv" \
   --markdown "$out/roofline.md" 2>&1 | tail -20
