@@ -3,9 +3,9 @@
 #   bash scripts/gpu_prebuilt_run.sh OUT_DIR [budget_s]
 # In priority order, each under a time limit, logs written as they go (a cut-off call still
 # brings back what finished):
-#   1. the CI-label settling column and Poiseuille 2D tests, side by side, with SPHERIC test 2 at
+#   1. the decomposed-run tests with CUDA ranks (1 and 2 ranks sharing the GPU), when mpiexec is there;
+#   2. the CI-label settling column and Poiseuille 2D tests, side by side, with SPHERIC test 2 at
 #      dx 0.02 m against the Kleefsman et al. (2005) gauges in the background;
-#   2. the decomposed-run tests with CUDA ranks (1 and 2 ranks sharing the GPU), when mpiexec is there;
 #   3. the `full` label of hydrostatic, 2D dam break and Poiseuille for the rest of the budget.
 # If a binary cannot start (a library missing on that machine) it says so, and
 # scripts/gpu_validation.sh (which builds there) is the fallback.
@@ -23,7 +23,17 @@ export OMP_NUM_THREADS=1 TWOPHASE_SPH_TEST_DATA="$PWD/tests/data"
 b=.gpubin
 line="stdbuf -oL -eL"   # line-buffered logs: a cut-off run keeps what it printed
 [ -x $b/validation_test_settling_column ] || { echo "no validation set in .gpubin: run scripts/gpu_prebuild.sh validation here"; exit 1; }
-# 1
+# 1: the decomposed runs with CUDA ranks first (that path has never run on a GPU)
+if command -v mpiexec >/dev/null && [ "$(left)" -gt 150 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+  for np in 1 2; do
+    timeout 90 mpiexec --oversubscribe -np $np -x OMP_NUM_THREADS -x TWOPHASE_SPH_TEST_DATA -x OMPI_MCA_btl_vader_single_copy_mechanism $b/mpi_test_decomposed_runs \
+      > "$out/mpi_np$np.log" 2>&1
+    echo "== MPI CUDA ranks np$np rc=$? at $(( $(date +%s) - start )) s" | tee -a "$out/mpi_np$np.log"
+    grep -E "passed|failed" "$out/mpi_np$np.log" | tail -2
+  done
+fi
+# 2
 (timeout $(( $(left) - 20 )) stdbuf -oL $b/spheric_test2_3d --dx 0.02 --data tests/data/kleefsman_2005_heights.csv \
    --out "$out/spheric_dx002" > "$out/spheric.log" 2>&1; echo "== spheric rc=$? at $(( $(date +%s) - start )) s" >> "$out/spheric.log") &
 (timeout $(( $(left) - 20 )) $line $b/validation_test_poiseuille_2d "~[full]" -d yes > "$out/poiseuille_ci.log" 2>&1;
@@ -33,16 +43,6 @@ timeout $(( $(left) - 20 )) $line $b/validation_test_settling_column "~[full]" -
 echo "== rc=$? at $(( $(date +%s) - start )) s" >> "$out/settling_ci.log"
 wait $poiseuille
 for f in settling_ci poiseuille_ci; do echo "-- $f:"; grep -E "passed|failed|FAILED|== rc|settling dx" "$out/$f.log" | tail -6; done
-# 2
-if command -v mpiexec >/dev/null && [ "$(left)" -gt 90 ]; then
-  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-  for np in 1 2; do
-    timeout 60 mpiexec --oversubscribe -np $np -x OMP_NUM_THREADS -x TWOPHASE_SPH_TEST_DATA $b/mpi_test_decomposed_runs \
-      > "$out/mpi_np$np.log" 2>&1
-    echo "== MPI CUDA ranks np$np rc=$? at $(( $(date +%s) - start )) s" | tee -a "$out/mpi_np$np.log"
-    grep -E "passed|failed" "$out/mpi_np$np.log" | tail -2
-  done
-fi
 # 3
 for t in poiseuille_2d hydrostatic dam_break_2d; do
   tb=$(( $(left) - 15 ))

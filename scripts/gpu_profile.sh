@@ -36,10 +36,11 @@ exes=(dam_break_3d_benchmark dam_break_3d_benchmark_batched)
 for f in $bin/dam_break_3d_benchmark_*; do
   v=$(basename "$f"); [ "$v" = dam_break_3d_benchmark_batched ] || exes+=("$v")
 done
-for exe in "${exes[@]}"; do
-  suffix=${exe#dam_break_3d_benchmark}
-  for v in "base 0" "two_phase 0.1" "two_phase_full 0.1"; do set -- $v
-    [ "$(left)" -lt 120 ] && break
+# physics first, then the builds: a short budget still compares every build on the base physics
+for v in "base 0" "two_phase_full 0.1" "two_phase 0.1"; do set -- $v
+  for exe in "${exes[@]}"; do
+    [ "$(left)" -lt 120 ] && break 2
+    suffix=${exe#dam_break_3d_benchmark}
     timeout 90 $bin/$exe --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 \
       --out /tmp/thr_${exe}_$1.csv 2>&1 | grep -v "^wrote"
     [ -n "$suffix" ] && sed -i "2,\$ s/,$1,/,$1$suffix,/" /tmp/thr_${exe}_$1.csv

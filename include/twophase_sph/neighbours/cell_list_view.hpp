@@ -88,43 +88,46 @@ struct cell_list_view {
           cb[d] = c;
         }
         if (!inside) continue;
-        // up to three ranges along x, merged where one ends where the next begins
-        std::uint32_t seg_begin[3], seg_end[3];
-        Real seg_shift[3];
-        int segments = 0;
-        for (int ox = -1; ox <= 1; ++ox) {
-          int c = ca[0] + ox;
+        // The row's three cells along x, then a sentinel step (ox = 2) that only flushes. A range
+        // [run_begin, run_end) grows while the next non-empty cell starts where it ends (with the
+        // same periodic shift), and is visited when it cannot grow: one loop body, no arrays, so
+        // nothing of this bookkeeping lives in local memory on a GPU.
+        std::uint32_t run_begin = 0, run_end = 0;
+        Real run_shift = Real(0);
+        for (int ox = -1; ox <= 2; ++ox) {
+          std::uint32_t b0 = 0, e0 = 0;
           Real sx = Real(0);
-          if (c < 0) {
-            if (!grid.box.periodic[0]) continue;
-            c += grid.n[0];
-            sx = grid.box.length(0);
-          } else if (c >= grid.n[0]) {
-            if (!grid.box.periodic[0]) continue;
-            c -= grid.n[0];
-            sx = -grid.box.length(0);
-          }
-          cb[0] = c;
-          const unsigned cell = grid.linear_index(cb);
-          const std::uint32_t b0 = cell_begin[cell], e0 = cell_end[cell];
-          if (b0 >= e0) continue;
+          if (ox <= 1) {
+            int c = ca[0] + ox;
+            bool in_x = true;
+            if (c < 0) {
+              in_x = grid.box.periodic[0];
+              c += grid.n[0];
+              sx = grid.box.length(0);
+            } else if (c >= grid.n[0]) {
+              in_x = grid.box.periodic[0];
+              c -= grid.n[0];
+              sx = -grid.box.length(0);
+            }
+            if (!in_x) continue;
+            cb[0] = c;
+            const unsigned cell = grid.linear_index(cb);
+            b0 = cell_begin[cell], e0 = cell_end[cell];
+            if (b0 >= e0) continue;  // empty: neither extends nor breaks the range
 #if TWOPHASE_SPH_MERGED_ROWS
-          if (segments > 0 && seg_end[segments - 1] == b0 && seg_shift[segments - 1] == sx) {
-            seg_end[segments - 1] = e0;
-            continue;
-          }
+            if (run_end == b0 && run_shift == sx && run_begin < run_end) {
+              run_end = e0;
+              continue;
+            }
 #endif
-          seg_begin[segments] = b0, seg_end[segments] = e0, seg_shift[segments] = sx;
-          ++segments;
-        }
-        for (int s = 0; s < segments; ++s) {
-          shift[0] = seg_shift[s];
-          const std::uint32_t end = seg_end[s];
-          for (std::uint32_t b = seg_begin[s]; b < end; ++b) {
+          }
+          shift[0] = run_shift;
+          for (std::uint32_t b = run_begin; b < run_end; ++b) {
             vec<Dim, Real> r_ab;
             for (int d = 0; d < Dim; ++d) r_ab[d] = (x_a[d] - x[d][b]) + shift[d];
             fn(int(b), r_ab, norm2<Dim, Real>(r_ab));
           }
+          run_begin = b0, run_end = e0, run_shift = sx;
         }
       }
     }

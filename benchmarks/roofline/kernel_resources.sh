@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Registers, stack frame and spills of every SPH pass kernel of one translation unit, from ptxas'
+# resource report: no GPU needed. Usage (from the repository root, after configuring a CUDA build):
+#   benchmarks/roofline/kernel_resources.sh BUILD_DIR TARGET [SOURCE_SUBSTRING]
+#   e.g. benchmarks/roofline/kernel_resources.sh build/gpu-prebuilt dam_break_3d_benchmark
+# It recompiles TARGET's object (SOURCE_SUBSTRING picks it: default the target's name) with
+# --resource-usage into /tmp and prints one line per pass kernel (operator, whether it runs on a
+# selection of the particles, the closures in its type, registers, stack, spill stores and loads).
+# Spills inside the neighbour loop become local-memory traffic per pair: read this next to the
+# Nsight Compute profile (scripts/gpu_profile.sh).
+set -euo pipefail
+build=$1 target=$2 source=${3:-$2}
+cmd=$(cd "$build" && ninja -t commands "$target" | grep -m1 -- "$source.cpp" |
+      sed 's/-MD -MT [^ ]* -MF [^ ]*//; s/-o [^ ]*\.o/-o \/tmp\/kernel_resources.o/')
+[ -n "$cmd" ] || { echo "kernel_resources: no compile command for $source.cpp in $build's target $target" >&2; exit 2; }
+(cd "$build" && eval "$cmd --resource-usage") > /tmp/kernel_resources.log 2>&1
+awk '/Compiling entry function/ { match($0, /'"'"'[^'"'"']*'"'"'/); name = substr($0, RSTART + 1, RLENGTH - 2) }
+     /bytes stack frame/ { st = $0 }
+     /Used [0-9]+ registers/ { print name "\t" $5 "\t" st }' /tmp/kernel_resources.log | grep "for_each" | c++filt |
+while IFS=$'\t' read -r name regs st; do
+  op=$(grep -o "operators::[a-z_]*" <<< "$name" | head -1)
+  [ -n "$op" ] || continue
+  closures=$(grep -o "closures::[a-z_]*\|filters::[a-z_]*" <<< "$name" | sort -u | sed 's/closures:://' | tr '\n' ' ')
+  grep -q at_selection <<< "$name" && on=selection || on=all
+  stack=$(sed 's/^ *//; s/ bytes stack frame, / B stack, /; s/ bytes spill stores, / B spill stores, /; s/ bytes spill loads/ B spill loads/' <<< "$st")
+  echo "$op ($on) | $closures| $regs registers | $stack"
+done | sort -u
