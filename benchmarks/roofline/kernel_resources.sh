@@ -8,17 +8,18 @@
 # selection of the particles, the closures in its type, registers, stack, spill stores and loads).
 # Spills inside the neighbour loop become local-memory traffic per pair: read this next to the
 # Nsight Compute profile (scripts/gpu_profile.sh).
-set -euo pipefail
+set -eu  # no pipefail: head and grep -m1 end their pipes early on purpose
 build=$1 target=$2 source=${3:-$2}
-cmd=$(cd "$build" && ninja -t commands "$target" | grep -m1 -- "$source.cpp" |
-      sed 's/-MD -MT [^ ]* -MF [^ ]*//; s/-o [^ ]*\.o/-o \/tmp\/kernel_resources.o/')
+(cd "$build" && ninja -t commands "$target") > /tmp/kernel_resources.commands  # whole, not cut by grep -m1
+cmd=$(grep -m1 -- "$source.cpp" /tmp/kernel_resources.commands |
+      sed 's/-MD -MT [^ ]* -MF [^ ]*//; s/-o [^ ]*\.o/-o \/tmp\/kernel_resources.o/' || true)
 [ -n "$cmd" ] || { echo "kernel_resources: no compile command for $source.cpp in $build's target $target" >&2; exit 2; }
 (cd "$build" && eval "$cmd --resource-usage") > /tmp/kernel_resources.log 2>&1
 awk '/Compiling entry function/ { match($0, /'"'"'[^'"'"']*'"'"'/); name = substr($0, RSTART + 1, RLENGTH - 2) }
      /bytes stack frame/ { st = $0 }
      /Used [0-9]+ registers/ { print name "\t" $5 "\t" st }' /tmp/kernel_resources.log | grep "for_each" | c++filt |
 while IFS=$'\t' read -r name regs st; do
-  op=$(grep -o "operators::[a-z_]*" <<< "$name" | head -1)
+  op=$(grep -o "operators::[a-z_]*" <<< "$name" | head -1 || true)
   [ -n "$op" ] || continue
   closures=$(grep -o "closures::[a-z_]*\|filters::[a-z_]*" <<< "$name" | sort -u | sed 's/closures:://' | tr '\n' ' ')
   grep -q at_selection <<< "$name" && on=selection || on=all
