@@ -7,7 +7,8 @@
 // timing (device synchronised at phase boundaries) and once more without it (the headline
 // figure). Writes one CSV row per configuration: N, h/dx, particle-steps/s, real and checked
 // interactions per second (counted once per force evaluation), bytes per particle, the time per
-// phase, simulated time covered. Timing starts from rest, so later steps of a real run (with a
+// phase, simulated time covered, cells per support radius of the neighbour search
+// (--cells-per-support 1,2 sweeps it). Timing starts from rest, so later steps of a real run (with a
 // developed flow) cost somewhat more per step.
 #include <twophase_sph/physics/single_phase.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
@@ -55,10 +56,12 @@ std::vector<double> parse(const std::string& s) {
 
 template <class physics>
 void run_variant(const std::string& variant, const std::string& which, const std::vector<double>& dxs,
-                 const std::vector<double>& ratios, int warmup, int steps, std::ostream& csv, double sediment) {
+                 const std::vector<double>& ratios, const std::vector<double>& cells_per_support, int warmup, int steps,
+                 std::ostream& csv, double sediment) {
   using sim_t = tps::simulation<3, Real, physics>;
   for (double dx : dxs)
-    for (double r : ratios) {
+    for (double r : ratios)
+    for (double cps : cells_per_support) {
       if (which != "spheric_test2" && which != "dualsphysics")
         throw std::invalid_argument("--case must be spheric_test2 or dualsphysics");
       const bool dsph = which == "dualsphysics";
@@ -69,6 +72,7 @@ void run_variant(const std::string& variant, const std::string& which, const std
       }
       typename sim_t::parameters p;
       p.h_over_dx = Real(r);
+      p.cells_per_support = int(cps);
       p.eos.c0 = Real(dsph ? 20 * std::sqrt(9.81 * 0.3) : 10 * std::sqrt(9.81 * 0.55 * 2));
       if constexpr (requires { p.viscosity.alpha; }) p.viscosity.alpha = Real(0.1);
       sim_t sim(scene, p);
@@ -79,17 +83,18 @@ void run_variant(const std::string& variant, const std::string& which, const std
           << tps::device_name() << "\",float,wendland_c2," << steps << ',' << t.sim_time << ',' << t.wall << ','
           << t.particle_steps_per_s() << ',' << t.real_interactions_per_s() << ',' << t.checked_interactions_per_s() << ','
           << t.neighbours_per_particle() << ',' << t.bytes_per_particle() << ',' << ph.neighbours << ',' << ph.rates << ','
-          << ph.dt << ',' << ph.integrate << ',' << ph.filter << ',' << ph.health << '\n' << std::flush;
-      std::printf("%-12s N=%9d dx=%.4f h/dx=%.1f  %.3e particle-steps/s  %.1f nb/p  %.0f B/p  per step: nb %.2f ms, rates %.2f ms, "
+          << ph.dt << ',' << ph.integrate << ',' << ph.filter << ',' << ph.health << ',' << p.cells_per_support << '\n'
+          << std::flush;
+      std::printf("%-12s N=%9d dx=%.4f h/dx=%.1f cells/support %d  %.3e particle-steps/s  %.1f nb/p  %.0f B/p  per step: nb %.2f ms, rates %.2f ms, "
                   "integrate %.2f ms, health %.2f ms\n",
-                  variant.c_str(), n, dx, r, t.particle_steps_per_s(), t.neighbours_per_particle(), t.bytes_per_particle(),
+                  variant.c_str(), n, dx, r, p.cells_per_support, t.particle_steps_per_s(), t.neighbours_per_particle(), t.bytes_per_particle(),
                   ph.neighbours * 1e3, ph.rates * 1e3, ph.integrate * 1e3, ph.health * 1e3);
       std::fflush(stdout);
     }
 }
 
 int main(int argc, char** argv) try {
-  std::vector<double> dxs = {0.02, 0.015}, ratios = {1.3, 2.0};
+  std::vector<double> dxs = {0.02, 0.015}, ratios = {1.3, 2.0}, cells_per_support = {1};
   int warmup = 10, steps = 50;
   std::string out = "dam_break_3d_benchmark.csv", which = "spheric_test2", variant = "base";
   double sediment = 0;
@@ -97,23 +102,27 @@ int main(int argc, char** argv) try {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--dx") dxs = parse(v);
     else if (k == "--h-over-dx") ratios = parse(v);
+    else if (k == "--cells-per-support") cells_per_support = parse(v);
     else if (k == "--steps") steps = std::stoi(v);
     else if (k == "--warmup") warmup = std::stoi(v);
     else if (k == "--out") out = v;
     else if (k == "--case") which = v;
     else if (k == "--physics") variant = v;
     else if (k == "--sediment") sediment = std::stod(v);
-    else throw std::invalid_argument("unknown argument " + k + " (--dx a,b --h-over-dx 1.3,2.0 --steps N --warmup N --case spheric_test2|dualsphysics --physics base|sps|laminar|no_diffusion|shepard|two_phase|two_phase_no_filter|two_phase_contact|two_phase_sps|two_phase_full --sediment A --out F)");
+    else throw std::invalid_argument("unknown argument " + k + " (--dx a,b --h-over-dx 1.3,2.0 --cells-per-support 1,2 --steps N --warmup N --case spheric_test2|dualsphysics --physics base|sps|laminar|no_diffusion|shepard|two_phase|two_phase_no_filter|two_phase_contact|two_phase_sps|two_phase_full --sediment A --out F)");
   if (!(sediment >= 0 && sediment < 0.6)) throw std::invalid_argument("--sediment must be in [0, 0.6)");
   }
+  for (double k : cells_per_support)
+    if (k != 1 && k != 2) throw std::invalid_argument("--cells-per-support must be a list of 1 and 2");
   std::ofstream csv(out);
   if (!csv) throw std::runtime_error("cannot write " + out);
   csv << "case,physics,sediment,N,dx,h_over_dx,backend,card,precision,kernel,steps,sim_time_s,wall_s,particle_steps_per_s,"
          "real_interactions_per_s,checked_interactions_per_s,neighbours_per_particle,bytes_per_particle,"
-         "t_neighbours,t_rates,t_dt,t_integrate,t_filter,t_health\n";
+         "t_neighbours,t_rates,t_dt,t_integrate,t_filter,t_health,cells_per_support\n";
   std::cout << "dam_break_3d_benchmark (SPHERIC test 2) on " << tps::device_name() << " (" << tps::device_system_name()
             << ")\n";
-  auto go = [&](auto tag) { run_variant<decltype(tag)>(variant, which, dxs, ratios, warmup, steps, csv, sediment); };
+  auto go = [&](auto tag) { run_variant<decltype(tag)>(variant, which, dxs, ratios, cells_per_support, warmup, steps, csv, sediment);
+  };
   if (variant == "base") go(physics_base{});
   else if (variant == "sps") go(physics_sps{});
   else if (variant == "laminar") go(physics_laminar{});

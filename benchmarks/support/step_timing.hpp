@@ -54,14 +54,16 @@ struct pair_counts {
   double real = 0, checked = 0;
 };
 
-/// Counts the pairs of the simulation's current state with a cell list of its own (the build
-/// sorts the particles by cell, as the simulation's own rebuild at the next step does).
+/// Counts the pairs of the simulation's current state with a cell list of its own, with the
+/// simulation's cells per support radius (the build sorts the particles by cell, as the
+/// simulation's own rebuild at the next step does).
 template <int Dim, class Real, class Physics, class Space, bool TwoPhase>
 pair_counts count_pairs_of(twophase_sph::simulation<Dim, Real, Physics, Space, TwoPhase>& sim) {
   const int n = sim.particles().size();
   thrust::device_vector<unsigned long long> real(n), checked(n);
   {
     twophase_sph::neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cl;
+    cl.cells_per_support(sim.params().cells_per_support);
     cl.build(sim.particles(), sim.domain(), sim.kernel().support_radius());
     thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
                      count_pairs<Dim, Real>{cl.view(sim.particles()), thrust::raw_pointer_cast(real.data()),

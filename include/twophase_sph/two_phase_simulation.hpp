@@ -61,6 +61,10 @@ struct two_phase_parameters {
   /// Sort the particles of each cell by id, so that a decomposed run equals the single-process
   /// run bit for bit (see simulation_parameters::order_ties_by_id) [false]
   bool order_ties_by_id = false;
+  /// Cells per support radius of the neighbour search (neighbours::cell_grid): 1 or 2. With 2 the
+  /// search tests about 1.7× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
+  /// agree with 1 to round-off (sums within a cell run in another order) [1]
+  int cells_per_support = 1;
 
   void validate() const {
     auto bad = [](const std::string& what) { throw std::invalid_argument("twophase_sph: parameter " + what); };
@@ -73,6 +77,7 @@ struct two_phase_parameters {
     if (!(cfl > Real(0) && cfl <= Real(1))) bad("cfl must be in (0, 1]");
     if (!(fixed_dt >= Real(0))) bad("fixed_dt must be >= 0 (0 = adaptive)");
     if (filter_period < 1) bad("filter_period must be >= 1");
+    if (cells_per_support < 1 || cells_per_support > 2) bad("cells_per_support must be 1 or 2");
     if (held_axes >= (1u << Dim) - 1u) bad("held_axes may hold at most Dim - 1 axes (bits below Dim)");
   }
 };
@@ -183,6 +188,7 @@ class simulation<Dim, Real, Physics, Space, true> {
       : prm_(synced(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
         eos_(p.eos), dx_(s.dx), time_(time), step_(step), dt_(last_dt) {
     cells_.order_ties_by_id(prm_.order_ties_by_id);
+    cells_.cells_per_support(prm_.cells_per_support);
     particles_.assign(state);
     prepare();
   }

@@ -125,7 +125,7 @@ class cell_list {
   template <class Fields>
   void build(particle_set<Dim, Real, Fields, Space>& particles, const domain<Dim, Real>& box, Real support_radius) {
     static_assert(has_field_v<fields::position, Fields>, "twophase_sph: a cell_list needs the position field");
-    grid_ = cell_grid<Dim, Real>::make(box, support_radius);
+    grid_ = cell_grid<Dim, Real>::make(box, support_radius, cells_per_support_);
     if (!Order::fits(grid_.n, Dim)) {
       std::ostringstream os;
       os << "twophase_sph: " << Order::name << " cell order cannot number a grid of " << grid_.n[0];
@@ -236,6 +236,20 @@ class cell_list {
   void order_ties_by_id(bool on) { ties_by_id_ = on; }
   bool orders_ties_by_id() const { return ties_by_id_; }
 
+  /// Cells per support radius from the next build on (cell_grid: 1, the default, or 2). With 2,
+  /// cells are half as wide: about 1.7× (3D) fewer candidates per particle, 2^Dim times more cell
+  /// ranges. Neighbours and their order are the same as with 1, except within a cell, so sums
+  /// agree to round-off. Throws std::invalid_argument for other values.
+  void cells_per_support(int k) {
+    if (k < 1 || k > cell_grid<Dim, Real>::max_reach) {
+      std::ostringstream os;
+      os << "twophase_sph: cells per support radius is " << k << "; allowed: 1 or 2";
+      throw std::invalid_argument(os.str());
+    }
+    cells_per_support_ = k;
+  }
+  int cells_per_support() const { return cells_per_support_; }
+
   const cell_grid<Dim, Real>& grid() const { return grid_; }
   /// The last sort's permutation: sorted particle i was particle permutation()[i] before the build.
   const vector_type<std::uint32_t>& permutation() const { return permutation_; }
@@ -300,6 +314,7 @@ class cell_list {
   vector_type<std::uint64_t> wide_keys_;  // only with order_ties_by_id
   vector_type<std::uint32_t> tail_keys_, tail_permutation_;  // only with append_sorted
   bool ties_by_id_ = false;
+  int cells_per_support_ = 1;
   memory::scratch_pool<Space> scratch_;  // temporary storage of the sort and the search
   int built_for_ = -1;
 };

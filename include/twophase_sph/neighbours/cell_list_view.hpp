@@ -22,6 +22,7 @@
 #include "twophase_sph/core/vector.hpp"
 #include "twophase_sph/neighbours/cell_grid.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 /// Neighbours collected per thread before the pair work runs (0: no batching). See the file
@@ -54,27 +55,41 @@ struct cell_list_view {
     return p;
   }
 
-  /// Calls fn(b, r_ab, r2) for every candidate b in the 3^Dim cells around x_a (no distance test),
-  /// cell by cell in the order (z, y, x) of the offsets and, inside a cell, in memory order.
+  /// Calls fn(b, r_ab, r2) for every candidate b (no distance test) in the cells around x_a that
+  /// can hold a neighbour: of the (2 reach + 1)^Dim cells around x_a's own, the rows along x whose
+  /// (y, z) distance from x_a is below the support, and in each row the cells whose x distance is
+  /// below the support left by that row (trimmed with grid.slack, so round-off never hides a
+  /// neighbour). Cells are visited in the order (z, y, x) of their offsets and, inside a cell, in
+  /// memory order; the neighbours (r2 < support²) are therefore visited in the same order as a
+  /// plain loop over all the cells, bit for bit.
   ///
-  /// With TWOPHASE_SPH_MERGED_ROWS (the default), the three cells of a row along x whose particle
+  /// With TWOPHASE_SPH_MERGED_ROWS (the default), the cells of a row along x whose particle
   /// ranges follow each other in memory (linear order, no appended ghosts between them) are
-  /// visited as one range: 3^(Dim−1) loops instead of 3^Dim, the same candidates in the same
-  /// order (so bit-identical sums); cells that are not adjacent in memory (Morton order, ghosts
-  /// appended by the halo exchange, a periodic wrap along x) stay separate ranges.
+  /// visited as one range: one loop per row instead of one per cell, the same candidates in the
+  /// same order (so bit-identical sums); cells that are not adjacent in memory (Morton order,
+  /// ghosts appended by the halo exchange, a periodic wrap along x) stay separate ranges.
   template <class Fn>
   TWOPHASE_SPH_FORCEINLINE void for_each_candidate(const vec<Dim, Real>& x_a, Fn&& fn) const {
+    using std::floor;
+    using std::sqrt;
     const ivec<Dim> ca = grid.cell_of(x_a);
-    constexpr int zlo = Dim == 3 ? -1 : 0, zhi = Dim == 3 ? 1 : 0;
+    const int k = grid.reach;
+    const int zlo = Dim == 3 ? -k : 0, zhi = Dim == 3 ? k : 0;
     for (int oz = zlo; oz <= zhi; ++oz) {
-      for (int oy = -1; oy <= 1; ++oy) {
-        // the row's cells along y and z (the same for its three x cells)
+      for (int oy = -k; oy <= k; ++oy) {
+        // the row's cells along y and z (the same for all its cells along x), and the squared
+        // distance from x_a to the row (each gap less the slack, so never more than the truth)
         ivec<Dim> cb;
         Real shift[Dim];
+        Real gap2 = Real(0);
         bool inside = true;
         const int off[3] = {0, oy, oz};
         for (int d = 1; d < Dim; ++d) {
           int c = ca[d] + off[d];
+          const Real gap = off[d] > 0 ? grid.lower_face(d, c) - x_a[d]
+                                      : (off[d] < 0 ? x_a[d] - grid.lower_face(d, c + 1) : Real(0));
+          const Real g = gap - grid.slack[d];
+          if (g > Real(0)) gap2 += g * g;
           shift[d] = Real(0);
           if (c < 0) {
             if (!grid.box.periodic[d]) { inside = false; break; }
@@ -87,17 +102,23 @@ struct cell_list_view {
           }
           cb[d] = c;
         }
-        if (!inside) continue;
-        // The row's three cells along x, then a sentinel step (ox = 2) that only flushes. A range
+        if (!inside || !(gap2 < support2)) continue;
+        // the row's cells along x within the support left: |x_b − x_a| < w
+        const Real w = sqrt(support2 - gap2) + grid.slack[0];
+        int xlo = int(floor((x_a[0] - w - grid.box.lo[0]) * grid.inv_cell_size[0])) - ca[0];
+        int xhi = int(floor((x_a[0] + w - grid.box.lo[0]) * grid.inv_cell_size[0])) - ca[0];
+        xlo = xlo < -k ? -k : xlo;
+        xhi = xhi > k ? k : xhi;
+        // Those cells, then a sentinel step (ox = xhi + 1) that only flushes. A range
         // [run_begin, run_end) grows while the next non-empty cell starts where it ends (with the
         // same periodic shift), and is visited when it cannot grow: one loop body, no arrays, so
         // nothing of this bookkeeping lives in local memory on a GPU.
         std::uint32_t run_begin = 0, run_end = 0;
         Real run_shift = Real(0);
-        for (int ox = -1; ox <= 2; ++ox) {
+        for (int ox = xlo; ox <= xhi + 1; ++ox) {
           std::uint32_t b0 = 0, e0 = 0;
           Real sx = Real(0);
-          if (ox <= 1) {
+          if (ox <= xhi) {
             int c = ca[0] + ox;
             bool in_x = true;
             if (c < 0) {

@@ -77,8 +77,9 @@ struct sequence_digest {
   }
 };
 
-/// The same digest through a plain cell-by-cell loop over the 3^Dim cells (the visiting order
-/// for_each_candidate documents), written here independently of cell_list_view.
+/// The same digest through a plain cell-by-cell loop over all the (2 reach + 1)^Dim cells around
+/// x_a's own (the visiting order for_each_candidate documents, without its row trimming), written
+/// here independently of cell_list_view.
 template <int Dim, class Real>
 struct cell_by_cell_digest {
   nb::cell_list_view<Dim, Real> cells;
@@ -87,16 +88,17 @@ struct cell_by_cell_digest {
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
     const auto x_a = cells.position(a);
     const auto ca = cells.grid.cell_of(x_a);
+    const int width = 2 * cells.grid.reach + 1;
     double h = 0;
     int c = 0;
     int span = 1;
-    for (int d = 0; d < Dim; ++d) span *= 3;
-    for (int k = 0; k < span; ++k) {  // k = (ox + 1) + 3 (oy + 1) + 9 (oz + 1): x fastest
+    for (int d = 0; d < Dim; ++d) span *= width;
+    for (int k = 0; k < span; ++k) {  // k = (ox + reach) + width (oy + reach) + ...: x fastest
       tps::ivec<Dim> cb;
       Real shift[Dim];
       bool inside = true;
-      for (int d = 0, code = k; d < Dim; ++d, code /= 3) {
-        int i = ca[d] + code % 3 - 1;
+      for (int d = 0, code = k; d < Dim; ++d, code /= width) {
+        int i = ca[d] + code % width - cells.grid.reach;
         shift[d] = Real(0);
         if (i < 0 || i >= cells.grid.n[d]) {
           if (!cells.grid.box.periodic[d]) inside = false;
@@ -155,7 +157,7 @@ enum class cloud { uniform, clustered, faces, half_empty };
 
 /// Builds a particle set, runs the cell list on the device system, compares with brute force.
 template <int Dim, class Real, class Order>
-void check_pairs(cloud kind, std::array<bool, 3> periodic, int n, unsigned seed) {
+void check_pairs(cloud kind, std::array<bool, 3> periodic, int n, unsigned seed, int cells_per_support) {
   nb::domain<Dim, Real> box;
   for (int d = 0; d < Dim; ++d) {
     box.lo[d] = Real(-0.5);
@@ -186,7 +188,9 @@ void check_pairs(cloud kind, std::array<bool, 3> periodic, int n, unsigned seed)
   }
   tps::particle_set<Dim, Real, test_fields> particles(host);
   nb::cell_list<Dim, Real, Order> cells;
+  cells.cells_per_support(cells_per_support);
   cells.build(particles, box, support);
+  REQUIRE(cells.grid().n[0] == 8 * cells_per_support);
   auto view = cells.view(particles);
 
   thrust::device_vector<int> count(n), index(std::size_t(n) * kMaxNeighbours);
@@ -236,14 +240,33 @@ TEMPLATE_TEST_CASE("cell list pairs equal brute force", "[neighbours][cell_list]
   using R = typename TestType::real;
   using O = typename TestType::order;
   const int n = D == 2 ? 700 : 1200;
-  SECTION("uniform") { check_pairs<D, R, O>(cloud::uniform, {false, false, false}, n, 1); }
-  SECTION("clustered") { check_pairs<D, R, O>(cloud::clustered, {false, false, false}, n, 2); }
-  SECTION("on cell faces, with coincident particles") { check_pairs<D, R, O>(cloud::faces, {false, false, false}, n, 3); }
-  SECTION("empty cells") { check_pairs<D, R, O>(cloud::half_empty, {false, false, false}, n, 4); }
-  SECTION("periodic along x") { check_pairs<D, R, O>(cloud::uniform, {true, false, false}, n, 5); }
-  SECTION("periodic along y") { check_pairs<D, R, O>(cloud::uniform, {false, true, false}, n, 6); }
-  SECTION("periodic along every axis") { check_pairs<D, R, O>(cloud::uniform, {true, true, true}, n, 7); }
-  SECTION("periodic on cell faces") { check_pairs<D, R, O>(cloud::faces, {true, true, true}, n, 8); }
+  for (int k : {1, 2}) {  // cells per support radius
+    INFO("cells per support " << k);
+    SECTION("uniform, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::uniform, {false, false, false}, n, 1, k);
+    }
+    SECTION("clustered, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::clustered, {false, false, false}, n, 2, k);
+    }
+    SECTION("on cell faces, with coincident particles, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::faces, {false, false, false}, n, 3, k);
+    }
+    SECTION("empty cells, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::half_empty, {false, false, false}, n, 4, k);
+    }
+    SECTION("periodic along x, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::uniform, {true, false, false}, n, 5, k);
+    }
+    SECTION("periodic along y, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::uniform, {false, true, false}, n, 6, k);
+    }
+    SECTION("periodic along every axis, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::uniform, {true, true, true}, n, 7, k);
+    }
+    SECTION("periodic on cell faces, cells per support " + std::to_string(k)) {
+      check_pairs<D, R, O>(cloud::faces, {true, true, true}, n, 8, k);
+    }
+  }
 }
 
 TEMPLATE_TEST_CASE("batched neighbour visits keep the candidate order exactly", "[neighbours][cell_list]",
@@ -293,18 +316,21 @@ TEMPLATE_TEST_CASE("batched neighbour visits keep the candidate order exactly", 
   }
 }
 
-TEMPLATE_TEST_CASE("merged row ranges visit the neighbours cell by cell, in order", "[neighbours][cell_list]",
+TEMPLATE_TEST_CASE("trimmed, merged rows visit the neighbours cell by cell, in order", "[neighbours][cell_list]",
                    (cfg<2, double, nb::linear_order>), (cfg<3, float, nb::linear_order>),
                    (cfg<3, double, nb::morton_order>)) {
   // for_each_candidate visits the cells of a row along x that follow each other in memory as one
   // range (TWOPHASE_SPH_MERGED_ROWS): the neighbours and their order must be those of a plain
   // cell-by-cell loop, bit for bit (order-sensitive digests, no tolerance), with empty cells,
   // a periodic x axis (the wrapped cell must stay a range of its own) and Morton order (no merge).
+  // It also skips the rows and cells that lie beyond the support (row trimming): that must drop
+  // no neighbour, at 1 and 2 cells per support radius.
   constexpr int D = TestType::dim;
   using R = typename TestType::real;
   const int n = D == 2 ? 900 : 1500;
+  for (int reach = 1; reach <= 2; ++reach)
   for (bool periodic_x : {false, true}) {
-    INFO("periodic x " << periodic_x);
+    INFO("periodic x " << periodic_x << ", cells per support " << reach);
     nb::domain<D, R> box;
     for (int d = 0; d < D; ++d) {
       box.lo[d] = R(-0.5);
@@ -323,6 +349,7 @@ TEMPLATE_TEST_CASE("merged row ranges visit the neighbours cell by cell, in orde
       }
     tps::particle_set<D, R, test_fields> particles(host);
     nb::cell_list<D, R, typename TestType::order> cells;
+    cells.cells_per_support(reach);
     cells.build(particles, box, R(0.124));
     const auto view = cells.view(particles);
     thrust::device_vector<double> dv(n), dr(n);
@@ -439,11 +466,14 @@ TEST_CASE("appending a tail in cells of its own lists neighbours as one build of
     thrust::host_vector<std::uint32_t> k(idx.begin(), idx.end());
     return all_h.select(k);
   };
+  for (int k : {1, 2})
   for (bool ties_by_id : {false, true}) {
-    INFO("ties by id " << ties_by_id);
+    INFO("ties by id " << ties_by_id << ", cells per support " << k);
     nb::cell_list<2, double> once, twice;
     once.order_ties_by_id(ties_by_id);
     twice.order_ties_by_id(ties_by_id);
+    once.cells_per_support(k);
+    twice.cells_per_support(k);
     tps::particle_set<2, double, test_fields> both(pick(owned_i));
     both.append(tps::particle_set<2, double, test_fields>(pick(tail_i)));
     once.build(both, box, support);
@@ -499,6 +529,16 @@ TEST_CASE("cell list refuses bad input with a clear message", "[neighbours][cell
   SECTION("a periodic axis shorter than three support radii") {
     box.periodic[0] = true;
     CHECK(message_of(host, box, 0.4).find("periodic axis 0") != std::string::npos);
+  }
+  SECTION("cells per support radius other than 1 or 2") {
+    std::string m = "no exception";
+    try {
+      cells.cells_per_support(3);
+    } catch (const std::invalid_argument& e) {
+      m = e.what();
+    }
+    CHECK(m.find("is 3; allowed: 1 or 2") != std::string::npos);
+    CHECK_THROWS_AS(cells.cells_per_support(0), std::invalid_argument);
   }
   SECTION("a non-positive support radius") { CHECK(message_of(host, box, 0.0).find("support radius") != std::string::npos); }
   SECTION("an empty domain") {

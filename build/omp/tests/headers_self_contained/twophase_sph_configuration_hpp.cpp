@@ -1,2 +1,0 @@
-#include "twophase_sph/configuration.hpp"
-#include "twophase_sph/configuration.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/core/execution.hpp"
-#include "twophase_sph/core/execution.hpp"

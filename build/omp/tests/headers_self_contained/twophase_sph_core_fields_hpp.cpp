@@ -1,2 +1,0 @@
-#include "twophase_sph/core/fields.hpp"
-#include "twophase_sph/core/fields.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/core/macros.hpp"
-#include "twophase_sph/core/macros.hpp"

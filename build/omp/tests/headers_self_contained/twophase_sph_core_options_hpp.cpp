@@ -1,2 +1,0 @@
-#include "twophase_sph/core/options.hpp"
-#include "twophase_sph/core/options.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/core/vector.hpp"
-#include "twophase_sph/core/vector.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/kernels/kernels.hpp"
-#include "twophase_sph/kernels/kernels.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/kernels/quintic_spline.hpp"
-#include "twophase_sph/kernels/quintic_spline.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/kernels/wendland_c4.hpp"
-#include "twophase_sph/kernels/wendland_c4.hpp"

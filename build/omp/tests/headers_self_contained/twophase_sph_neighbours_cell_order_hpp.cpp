@@ -1,2 +1,0 @@
-#include "twophase_sph/neighbours/cell_order.hpp"
-#include "twophase_sph/neighbours/cell_order.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/neighbours/detail/morton.hpp"
-#include "twophase_sph/neighbours/detail/morton.hpp"

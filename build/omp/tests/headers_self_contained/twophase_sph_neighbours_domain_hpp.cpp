@@ -1,2 +1,0 @@
-#include "twophase_sph/neighbours/domain.hpp"
-#include "twophase_sph/neighbours/domain.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/neighbours/neighbours.hpp"
-#include "twophase_sph/neighbours/neighbours.hpp"

@@ -1,2 +1,0 @@
-#include "twophase_sph/twophase_sph.hpp"
-#include "twophase_sph/twophase_sph.hpp"
