@@ -16,9 +16,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=${1:-validation}
 case "$set_name" in
-  validation) targets=(validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
+  validation) targets=(neighbours_test_cell_list validation_test_cells_per_support validation_test_restart
+                       validation_test_two_phase_backends
+                       validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
                        validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs) ;;
-  profile) targets=(ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched accuracy_benchmark) ;;
+  profile) targets=(ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched accuracy_benchmark
+                    scaling_benchmark) ;;
   *) echo "gpu_prebuild: unknown set '$set_name' (validation or profile)" >&2; exit 2 ;;
 esac
 export PATH=/usr/local/cuda/bin:$PATH

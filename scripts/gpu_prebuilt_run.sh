@@ -3,6 +3,7 @@
 #   bash scripts/gpu_prebuilt_run.sh OUT_DIR [budget_s]
 # In priority order, each under a time limit, logs written as they go (a cut-off call still
 # brings back what finished):
+#   0. the quick GPU correctness tests: neighbour search, cells per support, backend equality;
 #   1. the decomposed-run tests with CUDA ranks (1 and 2 ranks sharing the GPU), when mpiexec is there;
 #   2. the CI-label settling column and Poiseuille 2D tests, side by side, with SPHERIC test 2 at
 #      dx 0.02 m against the Kleefsman et al. (2005) gauges in the background;
@@ -23,6 +24,14 @@ export OMP_NUM_THREADS=1 TWOPHASE_SPH_TEST_DATA="$PWD/tests/data"
 b=.gpubin
 line="stdbuf -oL -eL"   # line-buffered logs: a cut-off run keeps what it printed
 [ -x $b/validation_test_settling_column ] || { echo "no validation set in .gpubin: run scripts/gpu_prebuild.sh validation here"; exit 1; }
+# 0: the neighbour search against brute force, 1 against 2 cells per support radius, and the CUDA
+#    backend against the host system (single phase and two-phase): quick, and every later figure rests on them
+for t in neighbours_test_cell_list validation_test_cells_per_support validation_test_restart validation_test_two_phase_backends; do
+  [ -x $b/$t ] || continue
+  timeout 120 $line $b/$t > "$out/quick_$t.log" 2>&1
+  echo "== $t rc=$? at $(( $(date +%s) - start )) s" | tee -a "$out/quick_$t.log"
+  grep -E "passed|failed" "$out/quick_$t.log" | tail -1
+done
 # 1: the decomposed runs with CUDA ranks first (that path has never run on a GPU)
 if command -v mpiexec >/dev/null && [ "$(left)" -gt 150 ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none

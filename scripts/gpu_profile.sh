@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# One GPU call for the performance issue: ceilings, the batched against the unbatched neighbour
-# loop, and an Nsight Compute profile of the rates kernels.
-#   scripts/gpu_profile.sh OUT_DIR [budget_s]      (carry .deps, staged by scripts/stage_deps.sh,
+# GPU calls for the performance issue: ceilings, the builds of the neighbour loop against each
+# other, an Nsight Compute profile of the rates kernels, the scaling with N and the accuracy sweep.
+#   scripts/gpu_profile.sh OUT_DIR [budget_s] [parts]  (carry .deps, staged by scripts/stage_deps.sh,
 #                                                   or .gpubin from scripts/gpu_prebuild.sh: no compiling)
+# parts: a comma list of throughput, ncu, scaling, accuracy (default throughput,ncu,accuracy), so
+# that two calls can share the work when one call's 10 minutes do not hold it all.
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
 # physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
-# rates launch of each physics: speed of light, occupancy, launch statistics, warp states) and
+# rates launch of base and two_phase_full, and of base with 2 cells per support: speed of light, occupancy, launch statistics, warp states) and
 # roofline.md (benchmarks/roofline/roofline.py on the two CSVs, when python3 is there), and
-# accuracy_gpu.csv (accuracy_benchmark, float, when staged and time is left).
+# accuracy_gpu.csv (accuracy_benchmark, float, when staged and time is left), scaling_gpu.csv
+# (scaling_benchmark, 3D and 2D, single_phase and two_phase_full, N from 10^4 up).
 set -uo pipefail
 cd "$(dirname "$0")/.."
-out=${1:-build/gpu-out}; budget=${2:-540}
+out=${1:-build/gpu-out}; budget=${2:-540}; parts=,${3:-throughput,ncu,accuracy},
+want() { [[ $parts == *",$1,"* ]]; }
 start=$(date +%s)
 left() { echo $(( budget - ($(date +%s) - start) )); }
 mkdir -p "$out"
@@ -30,6 +34,7 @@ else
   bin=build/gpu/benchmarks
 fi
 timeout 60 $bin/ceilings_benchmark --out "$out/ceilings.csv"
+if want throughput; then
 rm -f /tmp/thr_*.csv
 exes=(dam_break_3d_benchmark dam_break_3d_benchmark_batched)
 # any other build staged beside them as dam_break_3d_benchmark_<variant> runs too (rows suffixed _<variant>)
@@ -41,30 +46,43 @@ for v in "base 0" "two_phase_full 0.1" "two_phase 0.1"; do set -- $v
   for exe in "${exes[@]}"; do
     [ "$(left)" -lt 120 ] && break 2
     suffix=${exe#dam_break_3d_benchmark}
-    timeout 90 $bin/$exe --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 \
+    # builds that know cells per support radius run 1 and 2 (column cells_per_support); older staged ones run as built
+    cps=(); grep -q -a -- "--cells-per-support" $bin/$exe && cps=(--cells-per-support 1,2)
+    timeout 150 $bin/$exe --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 "${cps[@]}" \
       --out /tmp/thr_${exe}_$1.csv 2>&1 | grep -v "^wrote"
     [ -n "$suffix" ] && sed -i "2,\$ s/,$1,/,$1$suffix,/" /tmp/thr_${exe}_$1.csv
   done
 done
 { head -1 -q /tmp/thr_*.csv | head -1; tail -q -n +2 /tmp/thr_*.csv; } > "$out/throughput.csv"
 echo "== throughput done at $(( $(date +%s) - start )) s"
-if command -v ncu >/dev/null && [ "$(left)" -gt 90 ]; then
-  for ph in base two_phase_full; do
+fi
+if want ncu && command -v ncu >/dev/null && [ "$(left)" -gt 90 ]; then
+  for run in "base 1" "two_phase_full 1" "base 2"; do set -- $run; ph=$1
+    [ "$(left)" -lt 90 ] && break
+    cps=(); grep -q -a -- "--cells-per-support" $bin/dam_break_3d_benchmark && cps=(--cells-per-support $2)
+    [ "$2" = 2 ] && [ ${#cps[@]} = 0 ] && break
     timeout $(( $(left) / 2 )) ncu --csv --page details --kernel-name regex:"rates" --launch-skip 4 --launch-count 1 \
       --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
       --section MemoryWorkloadAnalysis --section ComputeWorkloadAnalysis \
-      $bin/dam_break_3d_benchmark --steps 2 --warmup 1 --physics $ph --sediment 0.1 --dx 0.01 --h-over-dx 1.3 \
-      --out /tmp/ncu_bench.csv > "/tmp/ncu_$ph.csv" 2> "/tmp/ncu_$ph.err"
-    echo "== ncu $ph rc=$? at $(( $(date +%s) - start )) s"
+      $bin/dam_break_3d_benchmark --steps 2 --warmup 1 --physics $ph --sediment 0.1 --dx 0.01 --h-over-dx 1.3 "${cps[@]}" \
+      --out /tmp/ncu_bench.csv > "/tmp/ncu_${ph}_cps$2.csv" 2> "/tmp/ncu_${ph}_cps$2.err"
+    echo "== ncu $ph, cells per support $2: rc=$? at $(( $(date +%s) - start )) s"
   done
-  cat /tmp/ncu_*.csv > "$out/ncu_rates.csv"; tail -5 /tmp/ncu_*.err
+  for f in /tmp/ncu_*.csv; do echo "# $(basename $f .csv)"; cat "$f"; done > "$out/ncu_rates.csv"; tail -5 /tmp/ncu_*.err
 fi
-if [ -x $bin/accuracy_benchmark ] && [ "$(left)" -gt 60 ]; then
+if want scaling && [ -x $bin/scaling_benchmark ] && [ "$(left)" -gt 60 ]; then
+  # time per step against N up to 3 × 10^7 particles (about 4 GB of the card at ~120 B each:
+  # the scenes are built on the host, which bounds N here, not the card's memory)
+  timeout $(( $(left) - 20 )) $bin/scaling_benchmark --dim 3,2 --physics single_phase,two_phase_full \
+    --n-target 1e4,1e5,1e6,4e6,1.6e7,3e7 --steps 10 --warmup 3 --out "$out/scaling_gpu.csv" 2>&1 | tail -30
+  echo "== scaling rc=$? at $(( $(date +%s) - start )) s"
+fi
+if want accuracy && [ -x $bin/accuracy_benchmark ] && [ "$(left)" -gt 60 ]; then
   # run time against error on the GPU, cheapest settings first (rows are written as they finish)
   timeout $(( $(left) - 30 )) $bin/accuracy_benchmark --cases poiseuille,dam_break,hydrostatic,settling \
     --resolutions 20,40 --h-over-dx 1.3,2.0 --precision float --out "$out/accuracy_gpu.csv" 2>&1 | tail -20
   echo "== accuracy rc=$? at $(( $(date +%s) - start )) s"
 fi
-python3 benchmarks/roofline/roofline.py --bench "$out/throughput.csv" --ceilings "$out/ceilings.csv" \
+[ -f "$out/throughput.csv" ] && python3 benchmarks/roofline/roofline.py --bench "$out/throughput.csv" --ceilings "$out/ceilings.csv" \
   --markdown "$out/roofline.md" 2>&1 | tail -20
 echo "== done at $(( $(date +%s) - start )) s"

@@ -166,6 +166,7 @@ int main(int argc, char** argv) try {
   po.marker_radius = 2;
   po.value_min = 0, po.value_max = 1;
   po.equal_axes = false;
+  po.colour_bar = false;  // one colour: the points carry no value
   std::vector<double> shade(T.size(), 0.2);
   tps::io::write_png(dir / "cloud.png", tps::io::scatter_plot(T, D, shade, po));
   std::ofstream js(dir / "summary.json");

@@ -54,6 +54,7 @@ struct scatter_plot_options {
     double value_min = 0.0, value_max = 0.0;
     int marker_radius = 1; ///< 0 draws single pixels, r > 0 filled discs of radius r
     bool equal_axes = true; ///< one scale for both axes (particle pictures); false: a graph filling the frame
+    bool colour_bar = true; ///< false: no colour bar (a graph whose colour carries no value)
     std::string title;     ///< drawn in upper case; characters without a glyph are left blank
     rgb8 background{255, 255, 255};
     rgb8 foreground{0, 0, 0};
@@ -224,6 +225,7 @@ inline image scatter_plot(std::span<const double> x, std::span<const double> y, 
     detail::draw_text(img, fx0 - 7 - detail::text_width(symax, 1), fy0 - 3, symax, fg);
 
     // Vertical colour bar right of the frame: vmax at the top, vmin at the bottom.
+    if (opt.colour_bar) {
     const int bar_h = std::clamp(frame_h, std::min(avail_h - 1, 100), avail_h - 1);
     const int by0 = std::clamp((fy0 + fy1) / 2 - bar_h / 2, margin_top, margin_top + avail_h - 1 - bar_h);
     const int by1 = by0 + bar_h;
@@ -240,6 +242,7 @@ inline image scatter_plot(std::span<const double> x, std::span<const double> y, 
     img.draw_line(bx1, by1, bx1 + 4, by1, fg);
     detail::draw_text(img, bx1 + 7, by0 - 3, detail::format_number(vmax), fg);
     detail::draw_text(img, bx1 + 7, by1 - 3, detail::format_number(vmin), fg);
+    }
 
     // Title (upper-cased, scale 2 if it fits), centred above the frame.
     if (!opt.title.empty()) {

@@ -356,6 +356,22 @@ TEST_CASE("scatter_plot: renders markers, frame and colour bar", "[io][plot]") {
     const decoded_png d = decode_png(dir.path / "scatter.png");
     CHECK(d.width == 600);
     CHECK(d.height == 400);
+    // Without the colour bar, a plot of one value draws only the background, the frame and text,
+    // and the markers' one colour: the bar's gradient is gone.
+    o.colour_bar = false;
+    const std::vector<double> one(x.size(), 0.0);
+    o.value_min = 0, o.value_max = 1;
+    const image no_bar = twophase_sph::io::scatter_plot(x, y, one, o);
+    o.colour_bar = true;
+    const image with_bar = twophase_sph::io::scatter_plot(x, y, one, o);
+    auto other_colours = [](const image& im) {
+        int n = 0;
+        for (const rgb8& p : im.pixels())
+            n += !(p == rgb8{255, 255, 255} || p == rgb8{0, 0, 0} || p == viridis(0.0));
+        return n;
+    };
+    CHECK(other_colours(no_bar) == 0);
+    CHECK(other_colours(with_bar) > 100);  // the gradient: 16 px wide, at least 100 px tall
     // Data range [0.0125, 0.9875] x [0.0125, 0.4875] has aspect ~2:1; constant data works too.
     const std::vector<double> c1 = {3.0, 3.0};
     const image flat = twophase_sph::io::scatter_plot(c1, c1, c1, {});
