@@ -4,7 +4,8 @@
 #   scripts/gpu_profile.sh OUT_DIR [budget_s] [parts]  (carry .deps, staged by scripts/stage_deps.sh,
 #                                                   or .gpubin from scripts/gpu_prebuild.sh: no compiling)
 # parts: a comma list of throughput, ncu, scaling, accuracy (default throughput,ncu,accuracy), so
-# that two calls can share the work when one call's 10 minutes do not hold it all.
+# that two calls can share the work when one call's 10 minutes do not hold it all; the variable
+# PROFILE_PHYSICS narrows the throughput part to some physics (see below).
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
 # physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
 # rates launch of base and two_phase_full, and of base with 2 cells per support: speed of light, occupancy, launch statistics, warp states) and
@@ -42,7 +43,9 @@ for f in $bin/dam_break_3d_benchmark_*; do
   v=$(basename "$f"); [ "$v" = dam_break_3d_benchmark_batched ] || exes+=("$v")
 done
 # physics first, then the builds: a short budget still compares every build on the base physics
-for v in "base 0" "two_phase_full 0.1" "two_phase 0.1"; do set -- $v
+# PROFILE_PHYSICS (a ;-list of "physics sediment") picks the physics, e.g. PROFILE_PHYSICS="base 0"
+IFS=';' read -r -a physics_list <<< "${PROFILE_PHYSICS:-base 0;two_phase_full 0.1;two_phase 0.1}"
+for v in "${physics_list[@]}"; do set -- $v
   for exe in "${exes[@]}"; do
     [ "$(left)" -lt 120 ] && break 2
     suffix=${exe#dam_break_3d_benchmark}
