@@ -55,6 +55,17 @@ target_compile_definitions(dam_break_3d_benchmark_batched PRIVATE TWOPHASE_SPH_N
 target_link_libraries(dam_break_3d_benchmark_batched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
                       twophase_sph_warnings)
 
+# The same 3D benchmark with the passes launched by the library's own kernel under
+# __launch_bounds__(256, B) (TWOPHASE_SPH_PASS_MIN_BLOCKS, core/particle_selection.hpp): B = 3 and
+# 4 resident blocks per SM, i.e. at most 80 and 64 registers per thread, for A/B on a GPU.
+foreach(_blocks 3 4)
+  add_executable(dam_break_3d_benchmark_lb${_blocks})
+  twophase_sph_target_sources(dam_break_3d_benchmark_lb${_blocks} dam_break_3d/dam_break_3d_benchmark.cpp)
+  target_compile_definitions(dam_break_3d_benchmark_lb${_blocks} PRIVATE TWOPHASE_SPH_PASS_MIN_BLOCKS=${_blocks})
+  target_link_libraries(dam_break_3d_benchmark_lb${_blocks} PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+                        twophase_sph_warnings)
+endforeach()
+
 # Measured ceilings (stream, cached gather, FP32 multiply-add) that benchmarks/roofline/roofline.py reads.
 add_executable(ceilings_benchmark)
 twophase_sph_target_sources(ceilings_benchmark ceilings/ceilings_benchmark.cpp)

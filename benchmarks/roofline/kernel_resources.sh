@@ -6,6 +6,7 @@
 # It recompiles TARGET's object (SOURCE_SUBSTRING picks it: default the target's name) with
 # --resource-usage into /tmp and prints one line per pass kernel (operator, whether it runs on a
 # selection of the particles, the closures in its type, registers, stack, spill stores and loads).
+# KERNEL_RESOURCES_FLAGS adds compiler flags (e.g. -DTWOPHASE_SPH_PASS_MIN_BLOCKS=4 for a variant).
 # Spills inside the neighbour loop become local-memory traffic per pair: read this next to the
 # Nsight Compute profile (scripts/gpu_profile.sh).
 set -eu  # no pipefail: head and grep -m1 end their pipes early on purpose
@@ -14,10 +15,10 @@ build=$1 target=$2 source=${3:-$2}
 cmd=$(grep -m1 -- "$source.cpp" /tmp/kernel_resources.commands |
       sed 's/-MD -MT [^ ]* -MF [^ ]*//; s/-o [^ ]*\.o/-o \/tmp\/kernel_resources.o/' || true)
 [ -n "$cmd" ] || { echo "kernel_resources: no compile command for $source.cpp in $build's target $target" >&2; exit 2; }
-(cd "$build" && eval "$cmd --resource-usage") > /tmp/kernel_resources.log 2>&1
+(cd "$build" && eval "$cmd --resource-usage ${KERNEL_RESOURCES_FLAGS:-}") > /tmp/kernel_resources.log 2>&1
 awk '/Compiling entry function/ { match($0, /'"'"'[^'"'"']*'"'"'/); name = substr($0, RSTART + 1, RLENGTH - 2) }
      /bytes stack frame/ { st = $0 }
-     /Used [0-9]+ registers/ { print name "\t" $5 "\t" st }' /tmp/kernel_resources.log | grep "for_each" | c++filt |
+     /Used [0-9]+ registers/ { print name "\t" $5 "\t" st }' /tmp/kernel_resources.log | grep "for_each\|pass_kernel" | c++filt |
 while IFS=$'\t' read -r name regs st; do
   op=$(grep -o "operators::[a-z_]*" <<< "$name" | head -1 || true)
   [ -n "$op" ] || continue

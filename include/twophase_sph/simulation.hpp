@@ -255,8 +255,7 @@ class simulation {
 
   template <class F>
   void for_each_particle(const F& f) {
-    thrust::for_each(Space::policy(), thrust::counting_iterator<int>(0),
-                     thrust::counting_iterator<int>(particles_.size()), f);
+    for_each_selected(Space::policy(), particle_selection::range(0, particles_.size()), f);
   }
 
   void prepare() {
