@@ -69,7 +69,7 @@ struct simulation_parameters {
   /// single-process run bit for bit [false: the cheaper 32-bit sort].
   bool order_ties_by_id = false;
   /// Cells per support radius of the neighbour search (neighbours::cell_grid): 1 or 2. With 2 the
-  /// search tests about 1.7× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
+  /// search tests about 1.8× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
   /// agree with 1 to round-off (sums within a cell run in another order) [1]
   int cells_per_support = 1;
 

@@ -62,7 +62,7 @@ struct two_phase_parameters {
   /// run bit for bit (see simulation_parameters::order_ties_by_id) [false]
   bool order_ties_by_id = false;
   /// Cells per support radius of the neighbour search (neighbours::cell_grid): 1 or 2. With 2 the
-  /// search tests about 1.7× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
+  /// search tests about 1.8× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
   /// agree with 1 to round-off (sums within a cell run in another order) [1]
   int cells_per_support = 1;
 

@@ -20,8 +20,8 @@ namespace twophase_sph::neighbours {
 ///
 /// **Cells per support (`reach`).** With 1 (the default) a particle's neighbours lie in the 3^Dim
 /// cells around it; with 2, cells are half as wide and the neighbours lie in the 5^Dim cells
-/// around it, a box of 2.5 instead of 3 support radii per axis: about 1.7× (3D) fewer candidates
-/// to test, for 2^Dim times more cells (two 4-byte ranges each). A reach-2 cell is exactly half of
+/// around it, a box of 2.5 instead of 3 support radii per axis (1.7× less volume in 3D; with the
+/// row trimming of cell_list_view, 1.8× fewer candidates on SPHERIC test 2), for 2^Dim times more cells (two 4-byte ranges each). A reach-2 cell is exactly half of
 /// a reach-1 cell in floating point too (the inverse cell size is doubled, which is exact), so
 /// the cells of a decomposed run's slab columns (mpi/slab_decomposition.hpp, built with reach 1)
 /// never straddle a slab border.
@@ -37,11 +37,20 @@ struct cell_grid {
   int reach = 1;  ///< cells per support radius: neighbours lie within `reach` cells along each axis
   Real support_radius;
 
-  /// The cells-per-support values make() accepts.
+  /// The cells-per-support values make() accepts: 1 to max_reach.
   static constexpr int max_reach = 2;
 
+  /// Throws std::invalid_argument naming the allowed values unless 1 <= cells_per_support <= max_reach.
+  static void check_cells_per_support(int cells_per_support) {
+    if (cells_per_support < 1 || cells_per_support > max_reach) {
+      std::ostringstream os;
+      os << "twophase_sph: cells per support radius is " << cells_per_support << "; allowed: 1 to " << max_reach;
+      throw std::invalid_argument(os.str());
+    }
+  }
+
   /// Relative margin on the cell size so that round-off in the cell index can never place two
-  /// particles closer than the support more than one cell apart.
+  /// particles closer than the support more than `reach` cells apart.
   static constexpr double size_margin = 1e-5;
 
   /// Builds the grid; throws std::invalid_argument on a bad domain or support radius, on a
@@ -49,11 +58,7 @@ struct cell_grid {
   /// `cells_per_support` outside [1, max_reach].
   static cell_grid make(const domain<Dim, Real>& box, Real support_radius, int cells_per_support = 1) {
     box.validate();
-    if (cells_per_support < 1 || cells_per_support > max_reach) {
-      std::ostringstream os;
-      os << "twophase_sph: cells per support radius is " << cells_per_support << "; allowed: 1 or 2";
-      throw std::invalid_argument(os.str());
-    }
+    check_cells_per_support(cells_per_support);
     if (!(support_radius > Real(0)) || !std::isfinite(double(support_radius))) {
       std::ostringstream os;
       os << "twophase_sph: support radius " << support_radius << " must be positive and finite";

@@ -237,15 +237,11 @@ class cell_list {
   bool orders_ties_by_id() const { return ties_by_id_; }
 
   /// Cells per support radius from the next build on (cell_grid: 1, the default, or 2). With 2,
-  /// cells are half as wide: about 1.7× (3D) fewer candidates per particle, 2^Dim times more cell
+  /// cells are half as wide: about 1.8× fewer candidates per particle (3D), 2^Dim times more cell
   /// ranges. Neighbours and their order are the same as with 1, except within a cell, so sums
   /// agree to round-off. Throws std::invalid_argument for other values.
   void cells_per_support(int k) {
-    if (k < 1 || k > cell_grid<Dim, Real>::max_reach) {
-      std::ostringstream os;
-      os << "twophase_sph: cells per support radius is " << k << "; allowed: 1 or 2";
-      throw std::invalid_argument(os.str());
-    }
+    cell_grid<Dim, Real>::check_cells_per_support(k);
     cells_per_support_ = k;
   }
   int cells_per_support() const { return cells_per_support_; }

@@ -14,6 +14,8 @@
 #include <thrust/iterator/counting_iterator.h>
 
 #include <algorithm>
+#include <array>
+#include <iterator>
 #include <random>
 #include <string>
 #include <tuple>
@@ -240,33 +242,26 @@ TEMPLATE_TEST_CASE("cell list pairs equal brute force", "[neighbours][cell_list]
   using R = typename TestType::real;
   using O = typename TestType::order;
   const int n = D == 2 ? 700 : 1200;
-  for (int k : {1, 2}) {  // cells per support radius
-    INFO("cells per support " << k);
-    SECTION("uniform, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::uniform, {false, false, false}, n, 1, k);
-    }
-    SECTION("clustered, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::clustered, {false, false, false}, n, 2, k);
-    }
-    SECTION("on cell faces, with coincident particles, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::faces, {false, false, false}, n, 3, k);
-    }
-    SECTION("empty cells, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::half_empty, {false, false, false}, n, 4, k);
-    }
-    SECTION("periodic along x, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::uniform, {true, false, false}, n, 5, k);
-    }
-    SECTION("periodic along y, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::uniform, {false, true, false}, n, 6, k);
-    }
-    SECTION("periodic along every axis, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::uniform, {true, true, true}, n, 7, k);
-    }
-    SECTION("periodic on cell faces, cells per support " + std::to_string(k)) {
-      check_pairs<D, R, O>(cloud::faces, {true, true, true}, n, 8, k);
-    }
-  }
+  struct scenario {
+    const char* name;
+    cloud kind;
+    std::array<bool, 3> periodic;
+  };
+  const scenario scenarios[] = {
+      {"uniform", cloud::uniform, {false, false, false}},
+      {"clustered", cloud::clustered, {false, false, false}},
+      {"on cell faces, with coincident particles", cloud::faces, {false, false, false}},
+      {"empty cells", cloud::half_empty, {false, false, false}},
+      {"periodic along x", cloud::uniform, {true, false, false}},
+      {"periodic along y", cloud::uniform, {false, true, false}},
+      {"periodic along every axis", cloud::uniform, {true, true, true}},
+      {"periodic on cell faces", cloud::faces, {true, true, true}},
+  };
+  for (int k : {1, 2})  // cells per support radius
+    for (unsigned i = 0; i < std::size(scenarios); ++i)
+      SECTION(std::string(scenarios[i].name) + ", cells per support " + std::to_string(k)) {
+        check_pairs<D, R, O>(scenarios[i].kind, scenarios[i].periodic, n, i + 1, k);
+      }
 }
 
 TEMPLATE_TEST_CASE("batched neighbour visits keep the candidate order exactly", "[neighbours][cell_list]",
@@ -537,7 +532,7 @@ TEST_CASE("cell list refuses bad input with a clear message", "[neighbours][cell
     } catch (const std::invalid_argument& e) {
       m = e.what();
     }
-    CHECK(m.find("is 3; allowed: 1 or 2") != std::string::npos);
+    CHECK(m.find("is 3; allowed: 1 to 2") != std::string::npos);
     CHECK_THROWS_AS(cells.cells_per_support(0), std::invalid_argument);
   }
   SECTION("a non-positive support radius") { CHECK(message_of(host, box, 0.0).find("support radius") != std::string::npos); }
