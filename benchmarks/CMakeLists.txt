@@ -16,6 +16,14 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
            COMMAND dam_break_3d_benchmark --dx 0.05 --h-over-dx 1.3 --steps 3 --warmup 1
                    --out ${CMAKE_CURRENT_BINARY_DIR}/dam_break_3d_smoke.csv)
   set_tests_properties(benchmark_dam_break_3d_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  # --help prints the options and runs nothing; a key without its value is refused by name
+  add_test(NAME benchmark_dam_break_3d_help COMMAND dam_break_3d_benchmark --help)
+  set_tests_properties(benchmark_dam_break_3d_help PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "--cells-per-support 1,2 cells per support radius"
+                       FAIL_REGULAR_EXPRESSION "particle-steps/s")
+  add_test(NAME benchmark_dam_break_3d_missing_value COMMAND dam_break_3d_benchmark --dx 0.05 --steps)
+  set_tests_properties(benchmark_dam_break_3d_missing_value PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "error: --steps needs a value")
 endif()
 
 add_executable(accuracy_benchmark)
@@ -29,6 +37,12 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --integrators predictor_corrector,symplectic
                    --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke.csv)
   set_tests_properties(benchmark_accuracy_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  add_test(NAME benchmark_accuracy_help COMMAND accuracy_benchmark --help)
+  set_tests_properties(benchmark_accuracy_help PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "--cases settling,poiseuille,hydrostatic,dam_break")
+  add_test(NAME benchmark_accuracy_stray_word COMMAND accuracy_benchmark poiseuille)
+  set_tests_properties(benchmark_accuracy_stray_word PROPERTIES LABELS "benchmark"
+                       PASS_REGULAR_EXPRESSION "error: 'poiseuille' is not an option")
 endif()
 
 add_executable(scaling_benchmark)
@@ -65,6 +79,17 @@ foreach(_blocks 3 4)
   target_link_libraries(dam_break_3d_benchmark_lb${_blocks} PRIVATE twophase_sph::twophase_sph twophase_sph::backend
                         twophase_sph_warnings)
 endforeach()
+
+# The same 3D benchmark compiled with nvcc's --use_fast_math (approximate division, square root
+# and transcendentals, denormals flushed to zero) on the device: an A/B bound on what the IEEE
+# arithmetic of the pair loops costs (benchmarks/NOTES.md). CUDA builds only.
+if(TWOPHASE_SPH_BACKEND STREQUAL "CUDA")
+  add_executable(dam_break_3d_benchmark_fastmath)
+  twophase_sph_target_sources(dam_break_3d_benchmark_fastmath dam_break_3d/dam_break_3d_benchmark.cpp)
+  target_compile_options(dam_break_3d_benchmark_fastmath PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
+  target_link_libraries(dam_break_3d_benchmark_fastmath PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+                        twophase_sph_warnings)
+endif()
 
 # Measured ceilings (stream, cached gather, FP32 multiply-add) that benchmarks/roofline/roofline.py reads.
 add_executable(ceilings_benchmark)

@@ -20,8 +20,8 @@ case "$set_name" in
                        validation_test_two_phase_backends
                        validation_test_settling_column validation_test_poiseuille_2d validation_test_hydrostatic
                        validation_test_dam_break_2d spheric_test2_3d mpi_test_decomposed_runs) ;;
-  profile) targets=(ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched accuracy_benchmark
-                    scaling_benchmark) ;;
+  profile) targets=(ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched dam_break_3d_benchmark_lb3
+                    dam_break_3d_benchmark_fastmath accuracy_benchmark scaling_benchmark) ;;
   *) echo "gpu_prebuild: unknown set '$set_name' (validation or profile)" >&2; exit 2 ;;
 esac
 export PATH=/usr/local/cuda/bin:$PATH

@@ -25,6 +25,7 @@
 // Plot: benchmarks/accuracy/plot_accuracy.py F (error against wall time per case, Pareto front).
 #include "../../tests/support/settling_characteristics.hpp"
 #include "../../tests/validation/validation_support.hpp"
+#include "../support/key_value_arguments.hpp"
 
 #include <twophase_sph/kernels/quintic_spline.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
@@ -262,8 +263,17 @@ int main(int argc, char** argv) try {
   std::vector<int> resolutions = {20, 40}, filters = {10};
   std::vector<double> ratios = {1.3, 2.0}, cfls = {0.2};
   std::string out = "accuracy_benchmark.csv";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
+  const std::string usage =
+      "accuracy_benchmark: run time against error (one CSV row per run)\n"
+      "  --cases settling,poiseuille,hydrostatic,dam_break   [all four]\n"
+      "  --resolutions 20,40      particles per reference length, each in [10, 400]\n"
+      "  --h-over-dx 1.3,2.0      --cfl 0.2 (each in (0, 0.5])   --precision float,double [double]\n"
+      "  --kernels wendland_c2,quintic_spline [wendland_c2]\n"
+      "  --filter-period 10       mixture Shepard period of the settling case (0 = off)\n"
+      "  --integrators predictor_corrector,symplectic [predictor_corrector]\n"
+      "  --out F                  CSV file [accuracy_benchmark.csv]\n"
+      "(the file comment of benchmarks/accuracy/accuracy_benchmark.cpp explains each case and its error)";
+  for (const auto& [k, v] : twophase_sph_bench::key_value_arguments(argc, argv, usage)) {
     if (k == "--cases") cases = parse<std::string>(v);
     else if (k == "--resolutions") resolutions = parse<int>(v);
     else if (k == "--h-over-dx") ratios = parse<double>(v);
@@ -273,7 +283,7 @@ int main(int argc, char** argv) try {
     else if (k == "--filter-period") filters = parse<int>(v);
     else if (k == "--integrators") integrators = parse<std::string>(v);
     else if (k == "--out") out = v;
-    else throw std::invalid_argument("unknown argument " + k + " (see the file comment)");
+    else throw std::invalid_argument("unknown argument " + k + " (see --help)");
   }
   for (int r : resolutions)
     if (r < 10 || r > 400) throw std::invalid_argument("--resolutions: each must be in [10, 400]");

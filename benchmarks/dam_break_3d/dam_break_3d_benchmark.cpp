@@ -16,6 +16,7 @@
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
+#include "../support/key_value_arguments.hpp"
 #include "../support/step_timing.hpp"
 
 #include <cstdio>
@@ -98,8 +99,18 @@ int main(int argc, char** argv) try {
   int warmup = 10, steps = 50;
   std::string out = "dam_break_3d_benchmark.csv", which = "spheric_test2", variant = "base";
   double sediment = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
+  const std::string usage =
+      "dam_break_3d_benchmark: throughput of full steps on SPHERIC test 2 (or DualSPHysics' 01_DamBreak)\n"
+      "  --dx a,b                particle spacings (m) [0.02,0.015]\n"
+      "  --h-over-dx 1.3,2.0     smoothing length over spacing [1.3,2.0]\n"
+      "  --cells-per-support 1,2 cells per support radius of the neighbour search [1]\n"
+      "  --steps N --warmup N    timed and untimed steps [50, 10]\n"
+      "  --case spheric_test2|dualsphysics\n"
+      "  --physics base|sps|laminar|no_diffusion|shepard|two_phase|two_phase_no_filter|two_phase_contact|"
+      "two_phase_sps|two_phase_full [base]\n"
+      "  --sediment A            sediment fraction of the water for the two-phase physics, in [0, 0.6) [0]\n"
+      "  --out F                 CSV file [dam_break_3d_benchmark.csv]";
+  for (const auto& [k, v] : twophase_sph_bench::key_value_arguments(argc, argv, usage)) {
     if (k == "--dx") dxs = parse(v);
     else if (k == "--h-over-dx") ratios = parse(v);
     else if (k == "--cells-per-support") cells_per_support = parse(v);
@@ -109,9 +120,9 @@ int main(int argc, char** argv) try {
     else if (k == "--case") which = v;
     else if (k == "--physics") variant = v;
     else if (k == "--sediment") sediment = std::stod(v);
-    else throw std::invalid_argument("unknown argument " + k + " (--dx a,b --h-over-dx 1.3,2.0 --cells-per-support 1,2 --steps N --warmup N --case spheric_test2|dualsphysics --physics base|sps|laminar|no_diffusion|shepard|two_phase|two_phase_no_filter|two_phase_contact|two_phase_sps|two_phase_full --sediment A --out F)");
-  if (!(sediment >= 0 && sediment < 0.6)) throw std::invalid_argument("--sediment must be in [0, 0.6)");
+    else throw std::invalid_argument("unknown argument " + k + " (see --help)");
   }
+  if (!(sediment >= 0 && sediment < 0.6)) throw std::invalid_argument("--sediment must be in [0, 0.6)");
   for (double k : cells_per_support)
     if (k != 1 && k != 2) throw std::invalid_argument("--cells-per-support must be a list of 1 and 2");
   std::ofstream csv(out);

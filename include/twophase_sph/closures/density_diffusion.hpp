@@ -4,7 +4,8 @@
 /// A policy D provides `struct params`, `name`, `static constexpr bool enabled` and
 /// `TWOPHASE_SPH_HOST_DEVICE Real rate(...)`: the contribution of a fluid neighbour b to dρ_a/dt.
 /// Both δ-SPH forms use Brookshaw's Laplacian 2 Σ_b V_b (ψ_a − ψ_b) (r_ab·∇W)/r², written with the
-/// kernel's grad_factor F = (1/r) dW/dr = (r_ab·∇W)/r², so nothing divides by r.
+/// kernel's grad_factor F = (1/r) dW/dr = (r_ab·∇W)/r², so nothing divides by r, and the pass
+/// hands over the volume V_b = m_b/ρ_b it has already formed: no division per pair here.
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
@@ -19,7 +20,8 @@ template <int Dim, class Real>
 struct diffusion_pair {
   vec<Dim, Real> r_ab;
   Real grad_factor;  ///< (1/r) dW/dr (negative inside the support)
-  Real rho_a, rho_b, m_b;
+  Real rho_a, rho_b;
+  Real vol_b;        ///< V_b = m_b/ρ_b
 };
 
 /// No density diffusion (costs nothing: the pass skips the call at compile time).
@@ -46,7 +48,7 @@ struct delta_sph_molteni {
   /// \param h smoothing length, c0 sound speed, gravity and B (Tait) are unused here.
   TWOPHASE_SPH_FORCEINLINE Real rate(const diffusion_pair<Dim, Real>& s, Real h, Real c0, const vec<Dim, Real>&,
                                      Real) const {
-    return prm.delta * h * c0 * Real(2) * (s.m_b / s.rho_b) * (s.rho_a - s.rho_b) * s.grad_factor;
+    return prm.delta * h * c0 * Real(2) * s.vol_b * (s.rho_a - s.rho_b) * s.grad_factor;
   }
 };
 
@@ -69,11 +71,13 @@ struct delta_sph_fourtakas {
     // hydrostatic density of b relative to a: ρ^H_b − ρ^H_a = ρ0 [(1 + x)^(1/ξ) − 1],
     // x = −ρ0 g·r_ab / B. Within a kernel support |x| ≤ 2 h ξ |g| / c0² (about 1e-4 at
     // c0 = 10 √(g H)), so the cubic Taylor polynomial is exact to O(x⁴) and avoids a pow per pair.
-    const Real x = -prm.rho0 * dot<Dim, Real>(g, s.r_ab) / b_tait;
+    // The coefficients depend on the pass only (the compiler keeps them out of the pair loop).
     const Real e = Real(1) / prm.xi;
-    const Real rho_h_ba = prm.rho0 * x * e * (Real(1) + x * (e - Real(1)) * Real(0.5) * (Real(1) + x * (e - Real(2)) / Real(3)));
+    const Real c2 = Real(0.5) * (e - Real(1)), c3 = (e - Real(2)) / Real(3);
+    const Real x = dot<Dim, Real>(g, s.r_ab) * (-prm.rho0 / b_tait);
+    const Real rho_h_ba = prm.rho0 * e * x * (Real(1) + x * c2 * (Real(1) + x * c3));
     const Real dynamic = (s.rho_a - s.rho_b) + rho_h_ba;  // (ρ_a − ρ^H_a) − (ρ_b − ρ^H_b)
-    return prm.delta * h * c0 * Real(2) * (s.m_b / s.rho_b) * dynamic * s.grad_factor;
+    return prm.delta * h * c0 * Real(2) * s.vol_b * dynamic * s.grad_factor;
   }
 };
 

@@ -22,13 +22,15 @@ struct tait {
   static constexpr const char* name = "tait";
 
   params prm;
-  Real b;  ///< B = c0² ρ0 / ξ
+  Real b;         ///< B = c0² ρ0 / ξ
+  Real inv_rho0;  ///< 1/ρ0 (the pair loop multiplies instead of dividing)
 
-  TWOPHASE_SPH_INLINE explicit tait(const params& p) : prm(p), b(p.c0 * p.c0 * p.rho0 / p.xi) {}
+  TWOPHASE_SPH_INLINE explicit tait(const params& p)
+      : prm(p), b(p.c0 * p.c0 * p.rho0 / p.xi), inv_rho0(Real(1) / p.rho0) {}
 
   /// (ρ/ρ0)^ξ, by repeated multiplication when ξ = 7 (the usual case).
   TWOPHASE_SPH_FORCEINLINE Real ratio_pow(Real rho) const {
-    const Real r = rho / prm.rho0;
+    const Real r = rho * inv_rho0;
     if (prm.xi == Real(7)) {
       const Real r2 = r * r;
       return r2 * r2 * r2 * r;
@@ -39,7 +41,7 @@ struct tait {
   TWOPHASE_SPH_FORCEINLINE Real pressure(Real rho) const { return b * (ratio_pow(rho) - Real(1)); }
   /// Sound speed c(ρ) = c0 (ρ/ρ0)^((ξ−1)/2) (a cube when ξ = 7: no pow in the pair loop).
   TWOPHASE_SPH_FORCEINLINE Real sound_speed(Real rho) const {
-    const Real r = rho / prm.rho0;
+    const Real r = rho * inv_rho0;
     if (prm.xi == Real(7)) return prm.c0 * r * r * r;
     return prm.c0 * std::pow(r, Real(0.5) * (prm.xi - Real(1)));
   }

@@ -44,8 +44,8 @@ struct artificial_monaghan {
   TWOPHASE_SPH_FORCEINLINE vec<Dim, Real> acceleration(const pair_state<Dim, Real>& s) const {
     const Real ur = dot<Dim, Real>(s.u_ab, s.r_ab);
     if (ur >= Real(0)) return vec<Dim, Real>::Zero();
-    const Real mu = s.h * ur / (s.r2 + Real(0.01) * s.h * s.h);
-    const Real pi_ab = -prm.alpha * s.c_ab * mu / (Real(0.5) * (s.rho_a + s.rho_b));
+    // μ_ab / ρ̄ with one division: h u·r / ((r² + 0.01 h²) (ρ_a + ρ_b)/2)
+    const Real pi_ab = -prm.alpha * s.c_ab * s.h * ur / ((s.r2 + Real(0.01) * s.h * s.h) * (Real(0.5) * (s.rho_a + s.rho_b)));
     return s.grad_w * (-s.m_b * pi_ab);
   }
 };

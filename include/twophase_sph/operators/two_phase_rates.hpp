@@ -115,6 +115,8 @@ struct two_phase_rates {
       nus_a = load<fields::sediment_viscosity>(v, a);
     }
     const Real alpha_floor_a = alpha_a > k.alpha_floor ? alpha_a : k.alpha_floor;
+    const Real inv_rho_s = Real(1) / k.rho_s;
+    const Real eps_h2 = Real(0.01) * h * h;  // r² + 0.01 h² keeps the pair Laplacians finite
     Real div = Real(0), flux = Real(0), drho_f = Real(0);
     vec<Dim, Real> grad_p = vec<Dim, Real>::Zero(), visc = vec<Dim, Real>::Zero(), stress_f = vec<Dim, Real>::Zero(),
                    stress_s = vec<Dim, Real>::Zero(), grad_ln = vec<Dim, Real>::Zero(),
@@ -130,10 +132,11 @@ struct two_phase_rates {
       if (!fluid_a) return;
       grad_p += grad_w * (vol_b * (p_a + p[b]));
       const bool fluid_b = kind[b] == fluid;
-      const Real rho_f_b = q_b / (Real(1) - alpha[b]);
+      const Real alpha_b = alpha[b];
+      const Real rho_f_b = q_b / (Real(1) - alpha_b);
       if constexpr (Diffusion::enabled) {  // δ-SPH on the intrinsic water density (fluid pairs)
         if (fluid_b)
-          drho_f += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_f_a, rho_f_b, rho_f_b * vol_b}, h,
+          drho_f += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_f_a, rho_f_b, vol_b}, h,
                                    eos.prm.c0, k.gravity, eos.b);
       }
       vec<Dim, Real> u_visc = uf_ab;
@@ -144,7 +147,7 @@ struct two_phase_rates {
           u_visc = uf_ab * viscosity.beta(d_a, d_b);
         }
       }
-      const Real c_ab = Real(0.5) * (c_a + eos.sound_speed(q_b, alpha[b]));
+      const Real c_ab = Real(0.5) * (c_a + eos.sound_speed(q_b, alpha_b));
       // water viscosity with the intrinsic water densities ρ_f = α_fρ_f/(1 − α_s) and "masses" ρ_f V:
       // for uniform α_s this is the talk's (1/(α_fρ_f)) ∇·(α_fρ_f ν ∇u_f) = ν ∇²u_f, and a wall
       // (α_s = 0) pairs with a fluid particle as in the single-phase solver
@@ -159,12 +162,11 @@ struct two_phase_rates {
       }
       if (!fluid_b) {
         if constexpr (HasStress) {  // a wall mirrors particle a's sediment state (α_b = α_a, u_s,b = 0)
-          stress_s -= grad_w * (vol_b * Real(2) * ps_a / k.rho_s);
-          stress_s += us_a * (vol_b * Real(2) * nus_a * f * r2 / (r2 + Real(0.01) * h * h));
+          stress_s -= grad_w * (vol_b * Real(2) * ps_a * inv_rho_s);
+          stress_s += us_a * (vol_b * Real(2) * nus_a * f * r2 / (r2 + eps_h2));
         }
         return;
       }
-      const Real alpha_b = alpha[b];
       const vec<Dim, Real> w_b = load<fields::sediment_velocity>(v, b) - load<fields::velocity>(v, b);
       const Real wa_g = dot<Dim, Real>(w_a, grad_w), wb_g = dot<Dim, Real>(w_b, grad_w);
 flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
@@ -175,14 +177,14 @@ flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
         if constexpr (HasStress) {
           // isotropic part of the talk's sediment stress sum, τ_s = −(p_s/ρ_s) δ
           const Real ps_b = v.template data<fields::sediment_pressure>()[b];
-          stress_s -= grad_w * (vol_b * (Real(1) + Real(0.5) * ln_ratio) * (ps_a + ps_b) / k.rho_s);
+          stress_s -= grad_w * (vol_b * (Real(1) + Real(0.5) * ln_ratio) * (ps_a + ps_b) * inv_rho_s);
           // viscous part (1/α_s) ∇·(α_s ν_sed ∇u_s) as a pair Laplacian (Morris form), weighted
           // 2α̃_b/(α̃_a + α̃_b): 1 in a uniform bed, → 0 next to a particle without sediment
+          // (weight and Laplacian denominator in one division)
           const Real alpha_fb = alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor;
-          const Real weight = Real(2) * alpha_fb / (alpha_floor_a + alpha_fb);
           const Real nu_ab = nus_a + v.template data<fields::sediment_viscosity>()[b];
           stress_s += (us_a - load<fields::sediment_velocity>(v, b)) *
-                      (vol_b * weight * nu_ab * f * r2 / (r2 + Real(0.01) * h * h));
+                      (vol_b * Real(2) * alpha_fb * nu_ab * f * r2 / ((alpha_floor_a + alpha_fb) * (r2 + eps_h2)));
         }
         if constexpr (Turbulence::enabled) grad_ln += grad_w * (vol_b * ln_ratio);
       }
@@ -198,12 +200,12 @@ flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
     const Real vol_a = m[a] / q_a;
     ref<fields::sediment_volume_rate>(v, a) = -vol_a * flux;
     vec<Dim, Real> acc_f = k.gravity - grad_p / eos.prm.rho_f0 + visc + stress_f / q_a;
-    vec<Dim, Real> acc_s = k.gravity - grad_p / k.rho_s + stress_s + momentum * Real(2);
+    vec<Dim, Real> acc_s = k.gravity - grad_p * inv_rho_s + stress_s + momentum * Real(2);
     if constexpr (Turbulence::enabled) {
       const Real gamma = drag.gamma(alpha_a);
       const Real diffusivity = load<fields::turbulent_viscosity>(v, a) / ((Real(1) - alpha_a) * turbulence.schmidt());
       acc_f += grad_ln * (gamma * alpha_a / q_a * diffusivity);
-      acc_s -= grad_ln * (gamma / k.rho_s * diffusivity);
+      acc_s -= grad_ln * (gamma * inv_rho_s * diffusivity);
     }
     store<fields::acceleration>(v, a, acc_f);
     store<fields::sediment_acceleration>(v, a, acc_s);

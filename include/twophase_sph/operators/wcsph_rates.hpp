@@ -72,17 +72,18 @@ struct wcsph_rates {
       const Real m_b = m[b], rho_b = rho[b];
       drho += m_b * dot<Dim, Real>(u_ab, grad_w);
       if (!fluid_a) return;
+      const Real inv_rho_b = Real(1) / rho_b;  // the pair's one division
       if constexpr (Diffusion::enabled) {
         if (kind[b] == std::uint8_t(fields::particle_kind::fluid))
-          drho += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_a, rho_b, m_b}, h, eos.prm.c0,
-                                 gravity, eos.b);
+          drho += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_a, rho_b, m_b * inv_rho_b}, h,
+                                 eos.prm.c0, gravity, eos.b);
       }
-      acc -= grad_w * (m_b * (p_over_rho2_a + p[b] / (rho_b * rho_b)));
+      acc -= grad_w * (m_b * (p_over_rho2_a + p[b] * inv_rho_b * inv_rho_b));
       if constexpr (Turbulence::enabled) {
         for (int i = 0; i < Dim; ++i)
           for (int j = 0; j < Dim; ++j) {
             const int k = closures::symmetric_index<Dim>(i, j);
-            acc[i] += m_b * (tau_a[k] + v.template data<fields::sps_stress>(k)[b] / rho_b) * grad_w[j];
+            acc[i] += m_b * (tau_a[k] + v.template data<fields::sps_stress>(k)[b] * inv_rho_b) * grad_w[j];
           }
       }
       const Real c_ab = Real(0.5) * (c_a + eos.sound_speed(rho_b));

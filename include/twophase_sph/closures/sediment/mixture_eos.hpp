@@ -22,13 +22,15 @@ struct mixture_tait {
   };
   static constexpr const char* name = "mixture_tait";
   params prm;
-  Real b;  ///< ρ_f0 c0² / ξ
-  TWOPHASE_SPH_INLINE explicit mixture_tait(const params& p) : prm(p), b(p.rho_f0 * p.c0 * p.c0 / p.xi) {}
+  Real b;          ///< ρ_f0 c0² / ξ
+  Real inv_rho_f0; ///< 1/ρ_f0 (the pair loop multiplies instead of dividing)
+  TWOPHASE_SPH_INLINE explicit mixture_tait(const params& p)
+      : prm(p), b(p.rho_f0 * p.c0 * p.c0 / p.xi), inv_rho_f0(Real(1) / p.rho_f0) {}
 
   /// Pressure (Pa) from the water partial density α_fρ_f (kg/m³) and the sediment fraction α_s.
   TWOPHASE_SPH_FORCEINLINE Real pressure(Real water_partial_density, Real alpha_s) const {
     const Real rho_star = water_partial_density + alpha_s * prm.rho_f0;
-    const Real r = rho_star / prm.rho_f0;
+    const Real r = rho_star * inv_rho_f0;
     Real rx;
     if (prm.xi == Real(7)) {
       const Real r2 = r * r;
@@ -42,7 +44,7 @@ struct mixture_tait {
   /// modulus is ρ_f0 c0² whatever α_s, and its density ρ_m ≥ ρ_f0 for sediment heavier than
   /// water, so its true sound speed is at most c0.)
   TWOPHASE_SPH_FORCEINLINE Real sound_speed(Real water_partial_density, Real alpha_s) const {
-    const Real r = (water_partial_density + alpha_s * prm.rho_f0) / prm.rho_f0;
+    const Real r = (water_partial_density + alpha_s * prm.rho_f0) * inv_rho_f0;
     return prm.c0 * (prm.xi == Real(7) ? r * r * r : std::pow(r, (prm.xi - Real(1)) / Real(2)));
   }
   /// The water partial density α_fρ_f for which pressure(α_fρ_f, α_s) = p (host; Newton on the

@@ -53,9 +53,15 @@ struct rusanov_flux {
   static constexpr const char* name = "rusanov";
   params prm;
   TWOPHASE_SPH_FORCEINLINE Real pair(const sediment_flux_pair<Real>& s) const {
+    // c_λ = max(1, |1 − (n − 1) α/(1 − α)|) at α = max(α_a, α_b); for n ≥ 1 and 0 ≤ α < 1 the
+    // bracket is at most 1 and falls with α, so c_λ exceeds 1 only where (n − 1) α/(1 − α) > 2,
+    // i.e. (n + 1) α > 2: only there does a pair pay a division (c_λ is continuous there)
     const Real am = s.alpha_a > s.alpha_b ? s.alpha_a : s.alpha_b;
-    const Real ratio = Real(1) - (prm.n - Real(1)) * am / (Real(1) - am);
-    const Real c = ratio > Real(1) ? ratio : (ratio < Real(-1) ? -ratio : Real(1));
+    Real c = Real(1);
+    if (prm.n < Real(1) || (prm.n + Real(1)) * am > Real(2)) {
+      const Real ratio = Real(1) - (prm.n - Real(1)) * am / (Real(1) - am);
+      c = ratio > Real(1) ? ratio : (ratio < Real(-1) ? -ratio : Real(1));
+    }
     const Real s_ab = c * std::sqrt(s.wa2 > s.wb2 ? s.wa2 : s.wb2);
     return s.alpha_a * s.wa_g + s.alpha_b * s.wb_g + s_ab * (s.alpha_a - s.alpha_b) * s.grad_norm;
   }
