@@ -64,7 +64,10 @@ if want ncu && command -v ncu >/dev/null && [ "$(left)" -gt 90 ]; then
     [ "$(left)" -lt 90 ] && break
     cps=(); grep -q -a -- "--cells-per-support" $bin/dam_break_3d_benchmark && cps=(--cells-per-support $2)
     [ "$2" = 2 ] && [ ${#cps[@]} = 0 ] && break
-    timeout $(( $(left) / 2 )) ncu --csv --page details --kernel-name regex:"rates" --launch-skip 4 --launch-count 1 \
+    # match the mangled name: the kernel's plain function name is cub's static_kernel or our
+    # pass_kernel, and only its template arguments name the rates functor
+    timeout $(( $(left) / 2 )) ncu --csv --page details --kernel-name-base mangled --kernel-name regex:"rates" \
+      --launch-skip 4 --launch-count 1 --clock-control none \
       --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
       --section MemoryWorkloadAnalysis --section ComputeWorkloadAnalysis \
       $bin/dam_break_3d_benchmark --steps 2 --warmup 1 --physics $ph --sediment 0.1 --dx 0.01 --h-over-dx 1.3 "${cps[@]}" \
