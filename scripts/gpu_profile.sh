@@ -69,7 +69,7 @@ if want ncu && command -v ncu >/dev/null && [ "$(left)" -gt 90 ]; then
     timeout $(( $(left) / 2 )) ncu --csv --page details --kernel-name-base mangled --kernel-name regex:"rates" \
       --launch-skip 4 --launch-count 1 --clock-control none \
       --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
-      --section MemoryWorkloadAnalysis --section ComputeWorkloadAnalysis \
+      --section MemoryWorkloadAnalysis --section ComputeWorkloadAnalysis --section InstructionStats \
       $bin/dam_break_3d_benchmark --steps 2 --warmup 1 --physics $ph --sediment 0.1 --dx 0.01 --h-over-dx 1.3 "${cps[@]}" \
       --out /tmp/ncu_bench.csv > "/tmp/ncu_${ph}_cps$2.csv" 2> "/tmp/ncu_${ph}_cps$2.err"
     echo "== ncu $ph, cells per support $2: rc=$? at $(( $(date +%s) - start )) s"
