@@ -43,7 +43,8 @@ for f in $bin/dam_break_3d_benchmark_*; do
   v=$(basename "$f"); [ "$v" = dam_break_3d_benchmark_batched ] || exes+=("$v")
 done
 # physics first, then the builds: a short budget still compares every build on the base physics
-# PROFILE_PHYSICS (a ;-list of "physics sediment") picks the physics, e.g. PROFILE_PHYSICS="base 0"
+# PROFILE_PHYSICS (a ;-list of "physics sediment") picks the physics, e.g. PROFILE_PHYSICS="base 0";
+# PROFILE_STEPS the timed steps of each run (default 20)
 IFS=';' read -r -a physics_list <<< "${PROFILE_PHYSICS:-base 0;two_phase_full 0.1;two_phase 0.1}"
 for v in "${physics_list[@]}"; do set -- $v
   for exe in "${exes[@]}"; do
@@ -51,7 +52,7 @@ for v in "${physics_list[@]}"; do set -- $v
     suffix=${exe#dam_break_3d_benchmark}
     # builds that know cells per support radius run 1 and 2 (column cells_per_support); older staged ones run as built
     cps=(); grep -q -a -- "--cells-per-support" $bin/$exe && cps=(--cells-per-support 1,2)
-    timeout 150 $bin/$exe --steps 20 --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 "${cps[@]}" \
+    timeout 150 $bin/$exe --steps ${PROFILE_STEPS:-20} --warmup 3 --physics $1 --sediment $2 --dx 0.006 --h-over-dx 1.3,2.0 "${cps[@]}" \
       --out /tmp/thr_${exe}_$1.csv 2>&1 | grep -v "^wrote"
     [ -n "$suffix" ] && sed -i "2,\$ s/,$1,/,$1$suffix,/" /tmp/thr_${exe}_$1.csv
   done
