@@ -11,6 +11,7 @@
 // another order (a reach-2 cell is half of a reach-1 cell), which changes sums at round-off
 // (1e-16 relative); 100 steps of these flows amplify round-off by far less than 10^6.
 #include "catch_compat.hpp"
+#include "particles_by_id.hpp"
 
 #include <twophase_sph/physics/single_phase.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
@@ -27,18 +28,8 @@ namespace f = twophase_sph::fields;
 namespace c = twophase_sph::closures;
 
 namespace {
-template <int Dim, class Set, class Tag>
-std::vector<double> by_id(const Set& s, Tag, int component) {
-  tps::particle_set<Dim, double, typename Set::fields, tps::memory::host> h(s);
-  std::vector<double> out(std::size_t(h.size()));
-  for (int i = 0; i < h.size(); ++i) out[h.template component<f::id>()[i]] = h.template component<Tag>(component)[i];
-  return out;
-}
-double worst(const std::vector<double>& a, const std::vector<double>& b) {
-  double w = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) w = std::max(w, std::abs(a[i] - b[i]));
-  return w;
-}
+using tps_test::field_by_id;
+using tps_test::largest_difference;
 
 /// Runs `steps` steps with 1 and with 2 cells per support, compares positions and velocities,
 /// then calls also(one, two) for the model's own fields.
@@ -58,11 +49,11 @@ void compare_runs(const Scene& scene, typename Sim::parameters p, int steps, Als
   const double kCellTol = 1e-9 * scene.dx;
   double moved = 0;
   for (int d = 0; d < Dim; ++d) {
-    const auto x1 = by_id<Dim>(one.particles(), f::position{}, d), x2 = by_id<Dim>(two.particles(), f::position{}, d);
-    const auto u1 = by_id<Dim>(one.particles(), f::velocity{}, d), u2 = by_id<Dim>(two.particles(), f::velocity{}, d);
-    INFO("axis " << d << ": position difference " << worst(x1, x2) << " m, velocity " << worst(u1, u2) << " m/s");
-    CHECK(worst(x1, x2) <= kCellTol);
-    CHECK(worst(u1, u2) <= kCellTol / one.last_dt());
+    const auto x1 = field_by_id(one.particles(), f::position{}, d), x2 = field_by_id(two.particles(), f::position{}, d);
+    const auto u1 = field_by_id(one.particles(), f::velocity{}, d), u2 = field_by_id(two.particles(), f::velocity{}, d);
+    INFO("axis " << d << ": position difference " << largest_difference(x1, x2) << " m, velocity " << largest_difference(u1, u2) << " m/s");
+    CHECK(largest_difference(x1, x2) <= kCellTol);
+    CHECK(largest_difference(u1, u2) <= kCellTol / one.last_dt());
     for (double u : u1) moved = std::max(moved, std::abs(u));
   }
   CHECK(moved > 1e-3);  // the flow moved: the comparison has teeth
@@ -101,10 +92,10 @@ TEST_CASE("two cells per support radius give the particles of one: two-phase san
   p.drag.omega_s = 0.03;
   p.viscosity.alpha = 0.05;
   compare_runs<2, sim_t>(scene, p, 100, [](const sim_t& one, const sim_t& two) {
-    CHECK(worst(by_id<2>(one.particles(), f::sediment_fraction{}, 0), by_id<2>(two.particles(), f::sediment_fraction{}, 0)) <=
+    CHECK(largest_difference(field_by_id(one.particles(), f::sediment_fraction{}, 0), field_by_id(two.particles(), f::sediment_fraction{}, 0)) <=
           1e-9);
     for (int d = 0; d < 2; ++d)
-      CHECK(worst(by_id<2>(one.particles(), f::sediment_velocity{}, d), by_id<2>(two.particles(), f::sediment_velocity{}, d)) <=
+      CHECK(largest_difference(field_by_id(one.particles(), f::sediment_velocity{}, d), field_by_id(two.particles(), f::sediment_velocity{}, d)) <=
             1e-9 * 0.01 / one.last_dt());
   });
 }

@@ -7,6 +7,7 @@
 //   order may differ inside a cell, and FMA contraction on a GPU, both at round-off level; 100
 //   steps of a dam break amplify round-off by far less than 10^6).
 #include "catch_compat.hpp"
+#include "particles_by_id.hpp"
 
 #include <twophase_sph/physics/single_phase.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
@@ -33,17 +34,6 @@ sim_t<>::parameters params() {
   p.eos.c0 = 10 * std::sqrt(2 * 9.81 * 0.292);
   p.filter_period = 7;
   return p;
-}
-template <class Set>
-std::vector<double> by_id(const Set& s, int what) {
-  tps::particle_set<2, double, typename Set::fields, tps::memory::host> host(s);
-  std::vector<double> out(std::size_t(host.size()) * 2);
-  for (int i = 0; i < host.size(); ++i) {
-    const auto id = host.template component<f::id>()[i];
-    for (int d = 0; d < 2; ++d)
-      out[id * 2 + d] = what == 0 ? host.template component<f::position>(d)[i] : host.template component<f::velocity>(d)[i];
-  }
-  return out;
 }
 }  // namespace
 
@@ -81,12 +71,12 @@ TEST_CASE("device system and host system give the same particles", "[validation]
   for (int i = 0; i < 100; ++i) dev.step(), host.step();
   CHECK_THAT(dev.time(), tps_test::WithinRel(host.time(), 1e-12));
   const double kBackendTol = 1e-9 * scene.dx;
-  const auto xd = by_id(dev.particles(), 0), xh = by_id(host.particles(), 0);
-  const auto ud = by_id(dev.particles(), 1), uh = by_id(host.particles(), 1);
   double worst_x = 0, worst_u = 0;
-  for (std::size_t k = 0; k < xd.size(); ++k) {
-    worst_x = std::max(worst_x, std::abs(xd[k] - xh[k]));
-    worst_u = std::max(worst_u, std::abs(ud[k] - uh[k]));
+  for (int d = 0; d < 2; ++d) {
+    worst_x = std::max(worst_x, tps_test::largest_difference(tps_test::field_by_id(dev.particles(), f::position{}, d),
+                                                             tps_test::field_by_id(host.particles(), f::position{}, d)));
+    worst_u = std::max(worst_u, tps_test::largest_difference(tps_test::field_by_id(dev.particles(), f::velocity{}, d),
+                                                             tps_test::field_by_id(host.particles(), f::velocity{}, d)));
   }
   INFO("largest position difference " << worst_x << " m, velocity difference " << worst_u << " m/s");
   CHECK(worst_x <= kBackendTol);

@@ -8,6 +8,7 @@
 // (pow, log, exp on the device) differ, at round-off (1e-16) amplified over 100 steps of a flow
 // that is not chaotic on that time.
 #include "catch_compat.hpp"
+#include "particles_by_id.hpp"
 
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
@@ -24,18 +25,8 @@ using physics = tps::two_phase<tps::sediment_pressure<c::contact_pressure>, tps:
 template <class Space>
 using sim_t = tps::simulation<2, double, physics, Space>;
 
-template <class Set, class Tag>
-std::vector<double> by_id(const Set& s, Tag, int c) {
-  tps::particle_set<2, double, typename Set::fields, tps::memory::host> h(s);
-  std::vector<double> out(std::size_t(h.size()));
-  for (int i = 0; i < h.size(); ++i) out[h.template component<f::id>()[i]] = h.template component<Tag>(c)[i];
-  return out;
-}
-double worst(const std::vector<double>& a, const std::vector<double>& b) {
-  double w = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) w = std::max(w, std::abs(a[i] - b[i]));
-  return w;
-}
+using tps_test::field_by_id;
+using tps_test::largest_difference;
 }  // namespace
 
 TEST_CASE("two-phase: device system and host system give the same particles", "[validation][backend][two_phase]") {
@@ -54,13 +45,13 @@ TEST_CASE("two-phase: device system and host system give the same particles", "[
   CHECK_THAT(dev.time(), tps_test::WithinRel(host.time(), 1e-12));
   const double kBackendTol = 1e-9 * scene.dx;
   for (int d = 0; d < 2; ++d) {
-    CHECK(worst(by_id(dev.particles(), f::position{}, d), by_id(host.particles(), f::position{}, d)) <= kBackendTol);
-    CHECK(worst(by_id(dev.particles(), f::velocity{}, d), by_id(host.particles(), f::velocity{}, d)) <=
+    CHECK(largest_difference(field_by_id(dev.particles(), f::position{}, d), field_by_id(host.particles(), f::position{}, d)) <= kBackendTol);
+    CHECK(largest_difference(field_by_id(dev.particles(), f::velocity{}, d), field_by_id(host.particles(), f::velocity{}, d)) <=
           kBackendTol / host.last_dt());
-    CHECK(worst(by_id(dev.particles(), f::sediment_velocity{}, d), by_id(host.particles(), f::sediment_velocity{}, d)) <=
+    CHECK(largest_difference(field_by_id(dev.particles(), f::sediment_velocity{}, d), field_by_id(host.particles(), f::sediment_velocity{}, d)) <=
           kBackendTol / host.last_dt());
   }
-  CHECK(worst(by_id(dev.particles(), f::sediment_fraction{}, 0), by_id(host.particles(), f::sediment_fraction{}, 0)) <= 1e-9);
+  CHECK(largest_difference(field_by_id(dev.particles(), f::sediment_fraction{}, 0), field_by_id(host.particles(), f::sediment_fraction{}, 0)) <= 1e-9);
   const auto od = dev.observe(), oh = host.observe();
   CHECK_THAT(od.sediment_volume, tps_test::WithinRel(oh.sediment_volume, 1e-13));
   CHECK(od.alpha_max < 0.58);  // the contact pressure keeps the block below maximum packing
