@@ -188,6 +188,22 @@ typename DSim::host_set run_decomposed(const Scene& scene, const Params& p, bool
               overlap ? "on" : "off", overlapped, d.interior_share());
   return d.gather();
 }
+
+/// Runs with the exchange overlapped with the interior work and without: rank 0 checks that both
+/// give the same particles bit for bit, every rank that both evaluations of every step overlapped
+/// when there are several ranks, and none when overlap is off.
+template <class DSim, class Scene, class Params>
+void check_overlap_changes_nothing(const Scene& scene, const Params& p) {
+  long with = 0, without = 0;
+  const auto a = run_decomposed<DSim>(scene, p, true, kSteps, with);
+  const auto b = run_decomposed<DSim>(scene, p, false, kSteps, without);
+  CHECK(without == 0);
+  CHECK(with == (world_size() > 1 ? 2 * kSteps : 0));
+  if (is_root()) {
+    REQUIRE(ids_are_each_once(a, scene.size()));
+    CHECK(first_difference(a, b) == "");
+  }
+}
 }  // namespace
 
 // Overlap on and off must agree bit for bit with the default order too (not only with ties by
@@ -195,22 +211,13 @@ typename DSim::host_set run_decomposed(const Scene& scene, const Params& p, bool
 // same order either way. Both physics here have a stress pass (SPS; two-phase contact pressure
 // and damped Smagorinsky), the deepest case: interior two rings, ghosts two supports deep.
 TEST_CASE("overlapping the halo exchange with the interior changes no bit of the result", "[mpi][overlap]") {
-  const bool several = world_size() > 1;
   SECTION("water with SPS turbulence, dam break") {
     using sps_water = tps::single_phase<tps::turbulence<tps::closures::smagorinsky_sps>>;
     using dsim = tps::mpi::distributed_simulation<2, double, sps_water, tps::memory::device>;
     const auto scene = small_dam_break();
     dsim::parameters p;
     p.eos.c0 = 10 * std::sqrt(2 * 9.81 * 0.292);
-    long with = 0, without = 0;
-    const auto a = run_decomposed<dsim>(scene, p, true, kSteps, with);
-    const auto b = run_decomposed<dsim>(scene, p, false, kSteps, without);
-    CHECK(without == 0);
-    CHECK(with == (several ? 2 * kSteps : 0));  // both evaluations of every step
-    if (is_root()) {
-      REQUIRE(ids_are_each_once(a, scene.size()));
-      CHECK(first_difference(a, b) == "");
-    }
+    check_overlap_changes_nothing<dsim>(scene, p);
   }
   SECTION("two-phase settling column with a stress pass") {
     using physics = tps::two_phase<tps::sediment_pressure<tps::closures::contact_pressure>,
@@ -222,14 +229,7 @@ TEST_CASE("overlapping the halo exchange with the interior changes no bit of the
     p.drag.omega_s = 0.1;
     p.viscosity.alpha = 0.05;
     p.held_axes = 1;
-    long with = 0, without = 0;
-    const auto a = run_decomposed<dsim>(scene, p, true, kSteps, with);
-    const auto b = run_decomposed<dsim>(scene, p, false, kSteps, without);
-    CHECK(with == (several ? 2 * kSteps : 0));
-    if (is_root()) {
-      REQUIRE(ids_are_each_once(a, scene.size()));
-      CHECK(first_difference(a, b) == "");
-    }
+    check_overlap_changes_nothing<dsim>(scene, p);
   }
 }
 
