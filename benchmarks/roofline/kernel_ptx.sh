@@ -14,19 +14,13 @@
 # Uses its own /tmp/kernel_ptx.* files (kernel_resources.sh uses /tmp/kernel_resources.*).
 set -eu
 build=$1 target=$2 source=${3:-$2}
-(cd "$build" && ninja -t commands "$target") > /tmp/kernel_ptx.commands
-cmd=$(grep -m1 -- "$source.cpp" /tmp/kernel_ptx.commands |
-      sed 's/-MD -MT [^ ]* -MF [^ ]*//; s/-o [^ ]*\.o/-o \/tmp\/kernel_ptx.o/' || true)
-[ -n "$cmd" ] || { echo "kernel_ptx: no compile command for $source.cpp in $build's target $target" >&2; exit 2; }
+. "$(dirname "$0")/pass_kernels.sh"
 if [ "${KERNEL_PTX_REUSE:-0}" != 1 ]; then  # KERNEL_PTX_REUSE=1: tabulate the last compile's PTX again
+  cmd=$(compile_command "$build" "$target" "$source" /tmp/kernel_ptx.o) || exit 2
   rm -rf /tmp/kernel_ptx.d && mkdir -p /tmp/kernel_ptx.d
   (cd "$build" && eval "$cmd --keep --keep-dir /tmp/kernel_ptx.d ${KERNEL_PTX_FLAGS:-}") > /tmp/kernel_ptx.log 2>&1 || { tail -20 /tmp/kernel_ptx.log >&2; exit 1; }
 fi
 ptx=$(ls /tmp/kernel_ptx.d/*.ptx | head -1)
-# names from the mangled symbol (c++filt gives up on the longest ones): an operator or closure
-# struct of include/ appears there as <length><name>
-ops=$(grep -rhoE "^struct [a-z_0-9]+" include/twophase_sph/operators | cut -d' ' -f2 | sort -u)
-closures=$(grep -rhoE "^struct [a-z_0-9]+" include/twophase_sph/closures | cut -d' ' -f2 | sort -u)
 echo "| pass | closures | PTX instructions | IEEE divisions (div.rn.f32) | square roots | log/exp (lg2, ex2) | FP32 add/mul/fma | global loads |"
 echo "|---|---|---|---|---|---|---|---|"
 awk '/^\.visible \.entry|^\.entry/ { name = $3; sub(/\(.*/, "", name); n = div = sq = lg = fp = ldg = 0; inside = 1; next }
@@ -35,8 +29,7 @@ awk '/^\.visible \.entry|^\.entry/ { name = $3; sub(/\(.*/, "", name); n = div =
                                    if (/(lg2|ex2)\.approx/) lg++; if (/\t(add|sub|mul|fma)\.[a-z.]*f32/) fp++;
                                    if (/ld\.global/) ldg++ }' "$ptx" |
 while IFS=$'\t' read -r mangled n div sq lg fp ldg; do
-  op=""; for o in $ops; do if [[ $mangled == *"${#o}$o"* ]]; then op=$o; fi; done
+  op=$(pass_operator "$mangled")
   [ -n "$op" ] || continue
-  used=""; for c in $closures; do if [[ $mangled == *"${#c}$c"[IE]* ]]; then used+="$c "; fi; done
-  echo "| $op | $used| $n | $div | $sq | $lg | $fp | $ldg |"
+  echo "| $op | $(pass_closures "$mangled")| $n | $div | $sq | $lg | $fp | $ldg |"
 done | sort -u

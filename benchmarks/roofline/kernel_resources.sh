@@ -11,24 +11,16 @@
 # Nsight Compute profile (scripts/gpu_profile.sh).
 set -eu  # no pipefail: head and grep -m1 end their pipes early on purpose
 build=$1 target=$2 source=${3:-$2}
-(cd "$build" && ninja -t commands "$target") > /tmp/kernel_resources.commands  # whole, not cut by grep -m1
-cmd=$(grep -m1 -- "$source.cpp" /tmp/kernel_resources.commands |
-      sed 's/-MD -MT [^ ]* -MF [^ ]*//; s/-o [^ ]*\.o/-o \/tmp\/kernel_resources.o/' || true)
-[ -n "$cmd" ] || { echo "kernel_resources: no compile command for $source.cpp in $build's target $target" >&2; exit 2; }
+. "$(dirname "$0")/pass_kernels.sh"
+cmd=$(compile_command "$build" "$target" "$source" /tmp/kernel_resources.o) || exit 2
 (cd "$build" && eval "$cmd --resource-usage ${KERNEL_RESOURCES_FLAGS:-}") > /tmp/kernel_resources.log 2>&1
-# names from the mangled symbol (c++filt gives up on the longest ones, such as the rates pass
-# with every two-phase closure): an operator or closure struct of include/ appears there as
-# <length><name>
-ops=$(grep -rhoE "^struct [a-z_0-9]+" include/twophase_sph/operators | cut -d' ' -f2 | sort -u)
-closures=$(grep -rhoE "^struct [a-z_0-9]+" include/twophase_sph/closures include/twophase_sph/operators/*filter* 2>/dev/null | cut -d' ' -f2 | sort -u)
 awk '/Compiling entry function/ { match($0, /'"'"'[^'"'"']*'"'"'/); name = substr($0, RSTART + 1, RLENGTH - 2) }
      /bytes stack frame/ { st = $0 }
      /Used [0-9]+ registers/ { print name "\t" $5 "\t" st }' /tmp/kernel_resources.log | grep "for_each\|pass_kernel" |
 while IFS=$'\t' read -r name regs st; do
-  op=""; for o in $ops; do if [[ $name == *"${#o}$o"* ]]; then op=$o; fi; done
+  op=$(pass_operator "$name")
   [ -n "$op" ] || continue
-  used=""; for c in $closures; do if [[ $name == *"${#c}$c"[IE]* ]]; then used+="$c "; fi; done
   [[ $name == *at_selection* ]] && on=selection || on=all
   stack=$(sed 's/^ *//; s/ bytes stack frame, / B stack, /; s/ bytes spill stores, / B spill stores, /; s/ bytes spill loads/ B spill loads/' <<< "$st")
-  echo "operators::$op ($on) | $used| $regs registers | $stack"
+  echo "operators::$op ($on) | $(pass_closures "$name")| $regs registers | $stack"
 done | sort -u
