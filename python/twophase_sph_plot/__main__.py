@@ -1,0 +1,110 @@
+"""Command line: python3 -m twophase_sph_plot COMMAND ... (see --help)."""
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import curves
+from .animation import animate_series
+from .frames import colour_range, frame_limits, plot_frame
+from .series import read_series, read_snapshot
+
+
+def _frames(a):
+    entries = read_series(a.series)
+    if a.every > 1:
+        entries = entries[:: a.every]
+    snaps = [read_snapshot(h5) for _, h5 in entries]
+    limits = frame_limits(snaps)
+    vmin, vmax = colour_range(snaps, a.field)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = [plot_frame(s, out / f"{a.prefix}_{k:04d}.png", a.field, limits, vmin, vmax, a.title)
+               for k, s in enumerate(snaps)]
+    print(f"wrote {len(written)} frames to {out}/{a.prefix}_NNNN.png")
+
+
+def _animate(a):
+    out, n = animate_series(a.series, a.out, a.field, a.fps, a.title)
+    print(f"wrote {out} ({n} frames)")
+
+
+def _demo(a):
+    """Every picture a results folder allows: frames, an animation and the curves."""
+    d = Path(a.results)
+    made = []
+    xdmf = sorted(d.glob("*.xdmf"))
+    for x in xdmf:
+        entries = read_series(x)
+        snaps = [read_snapshot(h5) for _, h5 in entries]
+        limits, (vmin, vmax) = frame_limits(snaps), colour_range(snaps, a.field)
+        frames = d / "frames"
+        frames.mkdir(exist_ok=True)
+        for k, s in enumerate(snaps):
+            made.append(plot_frame(s, frames / f"{x.stem}_{k:04d}.png", a.field, limits, vmin, vmax))
+        made.append(animate_series(x, d / f"{x.stem}.gif", a.field)[0])
+    if (d / "cloud.csv").exists():
+        made.append(curves.plot_cloud(d / "cloud.csv", d / "cloud.png", d / "summary.json"))
+    if (d / "profiles.csv").exists():
+        made.append(curves.plot_settling_profiles(d / "profiles.csv", d / "profiles.png"))
+    if (d / "interfaces.csv").exists():
+        made.append(curves.plot_sedimentation_interfaces(d / "interfaces.csv", d / "interfaces.png"))
+    if (d / "heights.csv").exists():
+        made.append(curves.plot_gauge_heights(d / "heights.csv", d / "heights.png"))
+    if (d / "front.csv").exists() and a.reference:
+        made.append(curves.plot_dam_break_front(d / "front.csv", a.reference, d / "front.png", a.n2))
+    if not made:
+        sys.exit(f"twophase_sph_plot: nothing to draw in {d} (no .xdmf, cloud.csv, profiles.csv, "
+                 "interfaces.csv, heights.csv or front.csv)")
+    print(f"wrote {len(made)} pictures in {d}: " + ", ".join(str(Path(m).relative_to(d)) for m in made[-6:])
+          + (" ..." if len(made) > 6 else ""))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python3 -m twophase_sph_plot", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+    f = sub.add_parser("frames", help="one PNG per snapshot, coloured by a field")
+    f.add_argument("series", help=".xdmf file or folder holding one")
+    f.add_argument("--out", required=True, help="folder for the PNG files")
+    f.add_argument("--field", default="sediment_fraction")
+    f.add_argument("--every", type=int, default=1, help="draw every k-th snapshot")
+    f.add_argument("--prefix", default="frame")
+    f.add_argument("--title", default=None)
+    f.set_defaults(run=_frames)
+    m = sub.add_parser("animate", help="an animation of a series (.gif, or .mp4 with ffmpeg)")
+    m.add_argument("series")
+    m.add_argument("--out", required=True, help="file name ending in .gif or .mp4")
+    m.add_argument("--field", default="sediment_fraction")
+    m.add_argument("--fps", type=int, default=8)
+    m.add_argument("--title", default=None)
+    m.set_defaults(run=_animate)
+    for name, fn, kind in (("cloud", curves.plot_cloud, "cloud.csv of sand_dump_2d"),
+                           ("settling", curves.plot_settling_profiles, "profiles.csv of settling_column"),
+                           ("sedimentation", curves.plot_sedimentation_interfaces,
+                            "interfaces.csv of sedimentation_column"),
+                           ("gauges", curves.plot_gauge_heights, "heights.csv of spheric_test2_3d")):
+        c = sub.add_parser(name, help=f"plot {kind}")
+        c.add_argument("csv")
+        c.add_argument("--out", required=True)
+        c.set_defaults(run=lambda a, fn=fn: print("wrote", fn(a.csv, a.out)))
+    r = sub.add_parser("front", help="dam-break surge front beside Martin & Moyce (1952)")
+    r.add_argument("csv")
+    r.add_argument("--reference", required=True, help="tests/data/martin_moyce_1952_surge_front.csv")
+    r.add_argument("--n2", type=float, default=None, help="column aspect n^2 of the reference series to draw")
+    r.add_argument("--out", required=True)
+    r.set_defaults(run=lambda a: print("wrote", curves.plot_dam_break_front(a.csv, a.reference, a.out, a.n2)))
+    d = sub.add_parser("demo", help="every picture a results folder allows (frames, animation, curves)")
+    d.add_argument("results")
+    d.add_argument("--field", default="sediment_fraction")
+    d.add_argument("--reference", default=None, help="Martin & Moyce CSV, for a dam-break folder")
+    d.add_argument("--n2", type=float, default=None)
+    d.set_defaults(run=_demo)
+    a = p.parse_args(argv)
+    try:
+        a.run(a)
+    except (OSError, KeyError, ValueError, RuntimeError) as e:
+        sys.exit(f"twophase_sph_plot: error: {e}")
+
+
+if __name__ == "__main__":
+    main()
