@@ -51,3 +51,18 @@ if(TARGET dam_break_2d)
   set_tests_properties(plot_dam_break_2d_check PROPERTIES FIXTURES_REQUIRED plot_db_png LABELS "plot"
                        PASS_REGULAR_EXPRESSION "check_images: ok")
 endif()
+# the ParaView script, offscreen through a virtual display (Debian: python3-paraview, xvfb)
+find_program(TWOPHASE_SPH_PVPYTHON_PLOT pvpython)
+find_program(TWOPHASE_SPH_XVFB_RUN xvfb-run)
+if(TARGET sand_dump_2d AND TARGET twophase_sph_hdf5 AND TWOPHASE_SPH_PVPYTHON_PLOT AND TWOPHASE_SPH_XVFB_RUN)
+  add_test(NAME plot_sand_dump_2d_paraview
+           COMMAND ${TWOPHASE_SPH_XVFB_RUN} -a ${TWOPHASE_SPH_PVPYTHON_PLOT} ${PROJECT_SOURCE_DIR}/python/paraview/render_particles.py
+                   ${_sd}/sand_dump.xdmf --plane --size 800 500 --out ${_sd}/paraview.png)
+  add_test(NAME plot_sand_dump_2d_paraview_check COMMAND ${_plot_check} ${_sd}/paraview.png --size 800 500)
+  set_tests_properties(plot_sand_dump_2d_paraview PROPERTIES FIXTURES_REQUIRED plot_sd_run FIXTURES_SETUP plot_sd_pv
+                       LABELS "plot" PASS_REGULAR_EXPRESSION "render_particles: wrote" TIMEOUT 180)
+  set_tests_properties(plot_sand_dump_2d_paraview_check PROPERTIES FIXTURES_REQUIRED plot_sd_pv LABELS "plot"
+                       PASS_REGULAR_EXPRESSION "check_images: ok")
+else()
+  message(STATUS "twophase_sph: ParaView render test off (needs pvpython and xvfb-run)")
+endif()

@@ -6,13 +6,15 @@
 Reads the XDMF index with ParaView's Xdmf3ReaderS, draws the fluid particles as points coloured
 by --field (walls thinned out and grey), with a labelled colour bar and the simulated time; with
 --iso A it adds the iso-surface alpha_s = A of the field resampled onto an image grid (3-D
-series). Adapt it freely: every step is a plain paraview.simple call.
+series). Adapt it freely: every step is a plain paraview.simple call. Debian's ParaView renders
+through GLX: on a machine without a display run it as `xvfb-run -a pvpython ...` (package xvfb).
 """
 import argparse
+import os
 import sys
 
 from paraview.simple import (ColorBy, Contour, GetActiveViewOrCreate, GetColorTransferFunction,
-                             GetScalarBar, Hide, OpenDataFile, ResampleToImage, ResetCamera, SaveScreenshot,
+                             GetActiveCamera, GetScalarBar, Xdmf3ReaderS, ResampleToImage, ResetCamera, SaveScreenshot,
                              Show, Text, Threshold, UpdatePipeline)
 
 LABELS = {"sediment_fraction": "sediment fraction alpha_s (-)", "pressure": "pressure p (Pa)",
@@ -28,11 +30,13 @@ def main():
     p.add_argument("--time", type=float, default=-1.0, help="simulated time to draw (s); -1: the last")
     p.add_argument("--iso", type=float, default=None, help="add the iso-surface field = ISO (3-D)")
     p.add_argument("--size", type=int, nargs=2, default=[1600, 900])
+    p.add_argument("--plane", action="store_true", help="a 2-D series: parallel projection seen from +z")
     a = p.parse_args()
 
-    reader = OpenDataFile(a.xdmf)
-    if reader is None:
-        sys.exit(f"render_particles: ParaView cannot open {a.xdmf}")
+    path = os.path.abspath(a.xdmf)  # the reader resolves the .h5 names against the index's folder
+    if not os.path.isfile(path):
+        sys.exit(f"render_particles: no file {a.xdmf}")
+    reader = Xdmf3ReaderS(FileName=[path])
     times = list(reader.TimestepValues) if hasattr(reader, "TimestepValues") and reader.TimestepValues else [0.0]
     if not isinstance(times, list):
         times = [times]
@@ -58,7 +62,7 @@ def main():
     wd.Opacity = 0.15
     fd = Show(fluid, view)
     fd.SetRepresentationType("Points")
-    fd.PointSize = 3
+    fd.PointSize = 5 if a.plane else 3
     ColorBy(fd, ("POINTS", a.field))
     lut = GetColorTransferFunction(a.field)
     lut.ApplyPreset("Viridis (matplotlib)", True)
@@ -79,6 +83,11 @@ def main():
     label = Text(Text=f"t = {t:.3f} s")
     Show(label, view).WindowLocation = "Upper Left Corner"
     ResetCamera(view)
+    if int(reader.PointData["kind"].GetRange()[1]) >= 0 and a.plane:
+        view.CameraParallelProjection = 1  # a 2-D series, seen from +z
+        view.CameraPosition, view.CameraViewUp = [view.CameraFocalPoint[0], view.CameraFocalPoint[1], 10.0], [0, 1, 0]
+        ResetCamera(view)
+        GetActiveCamera().Zoom(1.5)
     SaveScreenshot(a.out, view, ImageResolution=a.size)
     print(f"render_particles: wrote {a.out} (t = {t:.3f} s, field {a.field})")
 
