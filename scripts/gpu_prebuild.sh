@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds, on this (GPU-less) machine, CUDA binaries still owed a GPU run and stages them in
-# .gpubin/ (git-ignored through .git/info/exclude) for the device tool's `carry`, so that a device
-# call spends its minutes running rather than compiling:
+# .gpubin/ (git-ignored through .git/info/exclude) to copy to the GPU machine, so that a GPU
+# run spends its minutes running rather than compiling:
 #   scripts/gpu_prebuild.sh [validation|profile]     (default validation)
-#     validation: then `bash scripts/gpu_prebuilt_run.sh $OUT 500` there, carry [".gpubin"]
-#     profile:    then `bash scripts/gpu_profile.sh $OUT 500` there, carry [".gpubin"]
+#     validation: then `bash scripts/gpu_prebuilt_run.sh $OUT 500` there, with .gpubin copied along
+#     profile:    then `bash scripts/gpu_profile.sh $OUT 500` there, with .gpubin copied along
 # Each set is also packed as .gpubin_pack/<set>.tar.gz (gzip takes the ~39 MB validation set to
-# 12 MB and the ~55 MB profile set to 19 MB), so that both travel in one carry of .gpubin_pack
-# under the device tool's 64 MiB with the ~11 MB tree; a device command then starts with
+# 12 MB and the ~55 MB profile set to 19 MB), so that both travel as one copy of .gpubin_pack
+# under 64 MiB with the ~11 MB tree; a command on the GPU machine then starts with
 #   rm -rf .gpubin && mkdir .gpubin && tar -C .gpubin -xzf .gpubin_pack/<set>.tar.gz && ...
 # Same CUDA 13.0 toolkit and sm_90 as the device machine; the CUDA runtime is linked statically.
 # The binaries need the device's own libhdf5_serial.so.103 and libmpi.so.40 (same sonames on
@@ -46,4 +46,4 @@ echo "gpu_prebuild: staged the $set_name set (${#targets[@]} binaries of $(head 
 mkdir -p .gpubin_pack && tar -C .gpubin -czf ".gpubin_pack/$set_name.tar.gz" .
 pack_mb=$(( $(du -cb .gpubin_pack/*.tar.gz | tail -1 | cut -f1) / 1048576 ))
 echo "gpu_prebuild: packed .gpubin_pack/$set_name.tar.gz; every pack there: $pack_mb MiB"
-[ $(( pack_mb + tree_mb )) -lt 62 ] || echo "gpu_prebuild: WARNING: the packs and the tree are over the device tool's 64 MiB; remove a pack" >&2
+[ $(( pack_mb + tree_mb )) -lt 62 ] || echo "gpu_prebuild: WARNING: the packs and the tree are over 64 MiB; remove a pack if your upload is limited" >&2

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs, on the GPU machine, the binaries `scripts/gpu_prebuild.sh validation` staged in .gpubin (carry it):
+# Runs, on the GPU machine, the binaries `scripts/gpu_prebuild.sh validation` staged in .gpubin (copy it along):
 #   bash scripts/gpu_prebuilt_run.sh OUT_DIR [budget_s]
 # In priority order, each under a time limit, logs written as they go (a cut-off call still
 # brings back what finished):

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # GPU calls for the performance issue: ceilings, the builds of the neighbour loop against each
 # other, an Nsight Compute profile of the rates kernels, the scaling with N and the accuracy sweep.
-#   scripts/gpu_profile.sh OUT_DIR [budget_s] [parts]  (carry .deps, staged by scripts/stage_deps.sh,
+#   scripts/gpu_profile.sh OUT_DIR [budget_s] [parts]  (with .deps, staged by scripts/stage_deps.sh,
 #                                                   or .gpubin from scripts/gpu_prebuild.sh: no compiling)
 # parts: a comma list of throughput, ncu, scaling, accuracy (default throughput,ncu,accuracy), so
 # that two calls can share the work when one call's 10 minutes do not hold it all; the variable
@@ -22,7 +22,7 @@ mkdir -p "$out"
 export TWOPHASE_SPH_TEST_DATA="$PWD/tests/data"  # the accuracy benchmark reads the dam-break data there
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/gpu.txt"
 if [ -x .gpubin/ceilings_benchmark ] && [ -x .gpubin/dam_break_3d_benchmark ] && [ -x .gpubin/dam_break_3d_benchmark_batched ]; then
-  bin=.gpubin  # staged by scripts/gpu_prebuild.sh (carry .gpubin): nothing to compile here
+  bin=.gpubin  # staged by scripts/gpu_prebuild.sh (copied along): nothing to compile here
   echo "== prebuilt binaries of $(head -1 .gpubin/commit.txt)"
 else
   gen=(); command -v ninja >/dev/null && gen=(-G Ninja)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# GPU scaling sweep, time-boxed for the device tool's 10-minute calls:
+# GPU scaling sweep, time-boxed (a budget of seconds):
 #   scripts/gpu_scaling.sh OUT_DIR [budget_s]      (budget default 540 s, counted from the start)
 # Configures build/gpu (Ninja, CUDA, sm_90: the cmake line of scripts/gpu_two_phase.sh), builds
 # scaling_benchmark, then runs 2D and 3D single_phase / two_phase / two_phase_full from 1e4

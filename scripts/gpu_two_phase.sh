@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# GPU session for the two-phase model, time-boxed for the device tool's 10-minute calls:
+# GPU runs for the two-phase model, each time-boxed (a budget of seconds, under 10 minutes):
 #   scripts/gpu_two_phase.sh OUT_DIR tests   CUDA build of the two-phase tests (+ the long single-
 #                                            phase validations) and a ctest run of them
 #   scripts/gpu_two_phase.sh OUT_DIR bench   CUDA build of the 3D benchmark and the two-phase

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The validations still owed a GPU pass, in priority order, inside one device call:
-#   scripts/gpu_validation.sh OUT_DIR [budget_s]          (carry .deps; scripts/stage_deps.sh)
+#   scripts/gpu_validation.sh OUT_DIR [budget_s]          (with .deps from scripts/stage_deps.sh)
 # 1. the two-phase settling column (CI label) and the 2D Poiseuille flow (CI label);
 # 2. SPHERIC test 2 at dx 0.02 m against the Kleefsman et al. (2005) gauge heights;
 # 2b. the decomposed-run tests with CUDA ranks (1 and 2 ranks sharing the one GPU);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Stages the headers the build needs (Eigen 3.4 with its CMake config, Catch2 v2 single header)
-# into an ignored folder that the GPU machine's `run` tool can carry (it has no package registry).
+# into an ignored folder to copy along to a GPU machine that has no package registry.
 #   scripts/stage_deps.sh [DEST]      (default DEST: .deps)
 # Then, on the GPU machine: cmake ... -DTWOPHASE_SPH_DEPS_DIR=$PWD/.deps
 set -euo pipefail

@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# One device call that does everything a GPU session needs, time-boxed to stay inside the
-# device tool's 10-minute limit: CUDA build (sm_90) of tests, examples and benchmarks; every
+# Everything in one time-boxed run on a GPU machine (default budget 570 s): CUDA build (sm_90) of tests, examples and benchmarks; every
 # non-`full` test; the neighbour benchmark up to 10^7 particles; the 3D dam-break throughput
 # benchmark up to tens of millions of particles. Logs and CSV go to OUT_DIR.
-#   scripts/gpu_session.sh OUT_DIR [budget_seconds]
+#   scripts/gpu_all.sh OUT_DIR [budget_seconds]
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/gpu-out}; budget=${2:-570}
