@@ -66,7 +66,7 @@ void run_variant(const std::string& variant, const std::string& which, const std
       if (which != "spheric_test2" && which != "dualsphysics")
         throw std::invalid_argument("--case must be spheric_test2 or dualsphysics");
       const bool dsph = which == "dualsphysics";
-      // DualSPHysics' case: c0 = 20 sqrt(g 0.3), one wall layer (PERFORMANCE.md)
+      // DualSPHysics' case: c0 = 20 sqrt(g 0.3), one wall layer (as DualSPHysics' 01_DamBreak)
       auto scene = dsph ? tps::scenes::dualsphysics_dam_break<Real>(Real(dx)) : tps::scenes::spheric_test2<Real>(Real(dx));
       if constexpr (physics::is_two_phase) {
         if (sediment > 0) tps::scenes::set_sediment<3, Real>(scene, [=](const tps::vec<3, Real>&) { return sediment; }, 1000, 2650);

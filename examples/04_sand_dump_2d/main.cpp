@@ -1,4 +1,4 @@
-// 04_sand_dump_2d: sand dumped into still water (the talk's sand-dumping case, 2-D): a block of
+// 04_sand_dump_2d: sand dumped into still water (the sand-dumping case of Shi & Yu (2017, SPHERIC talk)): a block of
 // sediment–water mixture released at rest just under the surface of a tank, the continuum
 // two-phase model (two_phase<>: mixture EOS, hindered-settling drag, mixture Shepard filter,
 // dynamic boundaries), on the default backend.

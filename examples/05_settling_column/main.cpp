@@ -1,4 +1,4 @@
-// 05_settling_column: settling of natural sand in still water (the talk's 1-D test) in a 2-D
+// 05_settling_column: settling of natural sand in still water (the 1-D test of Shi & Yu (2017, SPHERIC talk)) in a 2-D
 // column periodic in x, against the exact solution by characteristics of the Kynch form C
 // (the form the model solves; tests/validation/test_settling_column.cpp).
 //

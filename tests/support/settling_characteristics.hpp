@@ -12,7 +12,7 @@
 ///
 /// The three transport laws (sediment settles towards −ζ; each is α_t + λ(α) α_ζ = 0 while the
 /// solution is smooth, so α is constant along the characteristics dζ/dτ = λ(α)):
-///   form A (the talk's law, quasi-linear):  α_t − (1−α)^m α_ζ = 0,
+///   form A (Shi & Yu's law, quasi-linear):  α_t − (1−α)^m α_ζ = 0,
 ///           λ(α) = −(1−α)^m. Sediment advected by the hindered slip u_s = −(1−α)^m (water
 ///           at rest) without the α ∂_ζ u_s term of (α u_s)_ζ; its conservative completion −[1 − (1−α)^(m+1)]/(m+1) is not of
 ///           the form α·velocity, so it differs from B and C once shocks form.
@@ -39,7 +39,7 @@
 /// and breaking time. α = 0 travels at λ(0) = −1 in every form, so the support of the bump at
 /// time τ is [1/4 − τ, 5/4 − τ], and its lower edge reaches the bed ζ = 0 at τ = 1/4.
 ///
-/// Cross-checked against the independent Python reference shared/validation/settling_1d_reference.py
+/// Cross-checked against the independent Python reference tests/data/settling_1d_reference.py
 /// in tests/unit/closures/test_settling_characteristics.cpp.
 #pragma once
 
@@ -52,7 +52,7 @@ namespace twophase_sph::testing {
 /// The three 1-D transport laws (see the file comment).
 enum class settling_form { A, B, C };
 
-/// Slip exponent m = n − 1 of the talk's settling law (n = 2.65).
+/// Slip exponent m = n − 1 of Shi & Yu's settling law (n = 2.65).
 inline constexpr double settling_default_m = 1.65;
 /// Nondimensional lower edge, peak and upper edge of the initial bump (z = 0.1, 0.3, 0.5 m over L = 0.4 m).
 inline constexpr double settling_bump_bottom = 0.25;

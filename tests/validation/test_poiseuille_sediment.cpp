@@ -1,11 +1,11 @@
-// Validation: plane Poiseuille flow carrying neutrally buoyant sediment (MODEL.md validation 3):
+// Validation: plane Poiseuille flow carrying neutrally buoyant sediment (docs/validation.md):
 // the periodic channel of test_poiseuille_2d.cpp filled with a uniform suspension, α_s = 0.2,
 // ρ_s = ρ_f, 20 µm grains (Stokes drag γ0 = 18 μ/d², relaxation time 2e-5 s), laminar Morris
 // water viscosity ν_f, no sediment pressure. Against the series solution with the effective
 // viscosity the model implies: summing the two momentum equations (weights α_fρ_f and α_sρ_s)
 // the drag cancels and only the water carries viscous stress, so
 //   ρ_m du/dt = ρ_m F + α_fρ_f ν_f ∂²u/∂z²,   ν_e = α_fρ_f ν_f / ρ_m = (1 − α_s) ν_f
-// (the known artefact of a two-fluid model without a suspension viscosity, CLOSURE_SOURCES.md §3c).
+// (the known artefact of a two-fluid model without a suspension viscosity).
 // Tolerance: as the single-phase test, (1/κ − 1) + dx/L of the centre-line speed (lattice factor
 // of the viscous operator, no-slip plane within ±dx/4). Also asserted: α_s stays uniform within
 // kAlphaTol = 1e-6 (no slip, no flux: only round-off and the noise-level slip of the pressure

@@ -1,4 +1,4 @@
-// Validation: dense sedimentation of Pham Van Bang et al. (2008) (MODEL.md validation 7), the
+// Validation: dense sedimentation of Pham Van Bang et al. (2008) (docs/validation.md), the
 // case of include/twophase_sph/cases/sedimentation_column.hpp (material, closures, calibrated
 // contact onset, accelerated clock F = 1000: see that file): heights of the top of the
 // suspension (α_s ≥ 0.25) and of the deposit (α_s ≥ 0.55 resting on the bottom) against the

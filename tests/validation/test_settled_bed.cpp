@@ -3,7 +3,7 @@
 // ω_s 2 cm/s), enduring-contact pressure, over 20 √(H/g) ≈ 2.9 s.
 // The settled bed is the model's own equilibrium: the pore water is hydrostatic (ρ_f g depth)
 // and the contact pressure carries the submerged weight, d(α_s p_s)/dz = −α_s (ρ_s − ρ_f) g
-// (the talk's sediment stress divergence ∂(α_s τ_s)/∂z/α_s with τ_s = −p_s/ρ_s), integrated
+// (Shi & Yu's sediment stress divergence ∂(α_s τ_s)/∂z/α_s with τ_s = −p_s/ρ_s), integrated
 // down from α_s = α_* at the bed surface: α_s rises from 0.53 at the top to ≈ 0.56 at the
 // bottom (computed below from the closure itself).
 // Asserted (dx = 1 cm):

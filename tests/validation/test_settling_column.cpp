@@ -1,14 +1,14 @@
 // Validation: settling of natural sand in still water against the exact solution by
-// characteristics (the talk's 1-D test; MODEL.md validation 2).
+// characteristics (Shi & Yu (2017, SPHERIC talk), 1-D test; docs/validation.md).
 //
 // Which transport law the model solves: it conserves sediment exactly, moves particles with the
 // water and resolves the water back-flow in a column closed at the bottom, so the net volume
 // flux (1 − α_s) u_f + α_s u_s vanishes and the sediment flux is α_s (1 − α_s) times the hindered
 // slip ω_s (1 − α_s)^1.65: the Kynch form C, α_t + [−ω_s α (1 − α)^2.65]_z = 0
 // (tests/support/settling_characteristics.hpp). The test compares with form C and reports the
-// deviation of forms A (the talk's quasi-linear law) and B (water at rest).
+// deviation of forms A (Shi & Yu's quasi-linear law) and B (water at rest).
 //
-// Set-up: the talk's bump α_s0/2 [1 − cos 2π (z − 0.1)/0.4] on 0.1 ≤ z ≤ 0.5 m, α_s0 = 0.2,
+// Set-up: Shi & Yu's bump α_s0/2 [1 − cos 2π (z − 0.1)/0.4] on 0.1 ≤ z ≤ 0.5 m, α_s0 = 0.2,
 // free surface 0.5 m, bottom wall, periodic in x with horizontal velocities held (a 2-D column
 // of dense suspension over clear water is Rayleigh–Taylor unstable; the 1-D solution excludes
 // that), ω_s = 0.1 m/s (coarse sand), c0 = 15 m/s, times τ = ω_s t/L = 0.1 and 0.2 (t = 0.4,

@@ -1,4 +1,4 @@
-// Validation: still water carrying neutrally buoyant sediment (MODEL.md validation 1), α_s
+// Validation: still water carrying neutrally buoyant sediment (docs/validation.md), α_s
 // uniform (0.3) and linear in z (0.4 at the bottom to 0 at the surface), with the mixture
 // Shepard filter on (default, every 10 steps) and off, over 10 √(H/g).
 //

@@ -1,9 +1,9 @@
 /// \file sedimentation_column.hpp
-/// \brief The dense sedimentation case of Pham Van Bang et al. (2008) (MODEL.md validation 7):
+/// \brief The dense sedimentation case of Pham Van Bang et al. (2008) (docs/validation.md):
 ///        its physics, parameters, accelerated clock and interface heights, shared by
 ///        examples/05_sedimentation_column and tests/validation/test_sedimentation_column.cpp.
 ///
-/// Material (CLOSURE_SOURCES.md §3g): d = 290 µm, ρ_s = 1050 kg/m³ in a fluid of ρ_f = 950 kg/m³,
+/// Material (SedFoam's 1DSedim): d = 290 µm, ρ_s = 1050 kg/m³ in a fluid of ρ_f = 950 kg/m³,
 /// ν_f = 2.105e-5 m²/s. Closures: Stokes drag γ0 = 18 μ/d² (Re_p ~ 1e-3), hindrance so that the
 /// drag per unit mixture volume goes as (1 − α_s)^-3.15 like SedFoam's hExp = 3.15, i.e.
 /// n = 5.15 in γ = γ0 (1 − α_s)^(2−n); with it the suspension top falls at 6.4e-6 m/s (α_s 0.5),
@@ -39,7 +39,7 @@ namespace twophase_sph::cases {
 /// The case's physics: contact pressure, the default hindered drag and mixture Shepard filter.
 using sedimentation_physics = two_phase<sediment_pressure<closures::contact_pressure>>;
 
-/// Measured heights (m above the bottom) at experimental time t (s), CLOSURE_SOURCES.md §3g.
+/// Measured heights (m above the bottom) at experimental time t (s), as packaged in SedFoam.
 struct sedimentation_observation {
   double t, top_of_suspension, top_of_deposit;
 };

@@ -10,7 +10,7 @@
 /// α_sρ_s/(α_fρ_f)) feels no drag, U ← U + Δt (k_s A_f + k_f A_s)/k, and the slip w = u_f − u_s
 /// relaxes exactly: w ← w e^{−kΔt} + (A_f − A_s)(1 − e^{−kΔt})/k. Then u_f = U + (k_f/k) w,
 /// u_s = U − (k_s/k) w. This is exact for frozen A (so the drag relaxation time ρ_s/γ does not
-/// limit Δt: MODEL.md open point "time step"), conserves the mixture momentum of the exchange,
+/// limit Δt: docs/model.md, "time step"), conserves the mixture momentum of the exchange,
 /// and reduces to the explicit update when γ = 0.
 ///
 /// Stages (as integrators/integrators.hpp): predict = save the start state, advance Δt/2 with

@@ -1,5 +1,5 @@
 /// \file mixture_shepard.hpp
-/// \brief The talk's Shepard filter for the mixture (every N steps), over fluid neighbours b
+/// \brief Shi & Yu's Shepard filter for the mixture (every N steps), over fluid neighbours b
 ///        (self included):
 ///   ρ̄_f,a = Σ_b (m_f,b/(1 − α_s,b)) W_ab / Σ_b (m_f,b/(α_fρ_f)_b) W_ab,
 ///   (α_fρ_f)_a ← (α_fρ_f)_a ρ̄_f,a / D_a,  α_s,a ← α_s,a ρ̄_f,a / D_a,  D_a = (α_fρ_f)_a + α_s,a ρ̄_f,a.

@@ -4,7 +4,7 @@
 ///
 ///   d(α_fρ_f)_a/dt = (α_fρ_f)_a Σ_b V_b (u_f,a − u_f,b)·∇_aW_ab                 (all b; walls too)
 ///   dV_s,a/dt      = −V_a Σ_b V_b Φ_ab   (w = u_s − u_f; fluid b only: no sediment crosses a wall;
-///                    Φ the pair flux of closures/sediment/sediment_flux.hpp: the talk's upwind
+///                    Φ the pair flux of closures/sediment/sediment_flux.hpp: Shi & Yu's upwind
 ///                    2 {α_s,a max[w_a·∇_aW_ab, 0] + α_s,b min[w_b·∇_aW_ab, 0]} or Rusanov's)
 ///   A_f = −(1/ρ_f0) Σ_b V_b (p_a + p_b)∇_aW_ab + viscosity + (1/(α_fρ_f)_a) Σ_b V_b (T_f,a + T_f,b)·∇_aW_ab
 ///         + g + (γ α_s/(α_fρ_f))_a ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
@@ -14,27 +14,27 @@
 ///         + 2 Σ_b V_b min[w_b·∇_aW_ab, 0] (u_s,a − u_s,b)
 /// The drag ∓γ(u_f − u_s) is left out of A_f, A_s: the integrator applies it exactly.
 ///
-/// Decisions (documented against the talk, MODEL.md):
+/// Decisions (against Shi & Yu (2017, SPHERIC talk); docs/model.md):
 /// - Sign convention: with ∇_aW_ab pointing from a to b, Σ_b V_b (f_b − f_a)∇_aW_ab ≈ ∇f, so the
-///   continuity sum carries a + sign (the talk's − belongs to the opposite convention).
+///   continuity sum carries a + sign (Shi & Yu's − belongs to the opposite convention).
 /// - Factor 2 in the upwind sums: an upwind sum uses only the upstream half of the kernel
 ///   support, and for a smooth field it approximates ½ ∇·(α_s w) (resp. ½ (w·∇)u_s); the factor 2
 ///   makes it consistent (checked by a unit test on a lattice, tests/unit/operators). The
 ///   momentum flux is upwinded along the slip (momentum travels with the sediment); the volume
 ///   flux is a policy (sediment_flux.hpp: concentration waves may run against the slip).
-/// - The sediment volume V_s = α_s V is integrated instead of α_s: its rate is V_a times the
-///   talk's dα_s/dt plus α_s dV_a/dt, the same semi-discrete equations, and because the flux sum
+/// - The sediment volume V_s = α_s V is integrated instead of α_s: its rate is V_a times
+///   Shi & Yu's dα_s/dt plus α_s dV_a/dt, the same semi-discrete equations, and because the flux sum
 ///   is pairwise antisymmetric Σ V_s is conserved to round-off. α_s = V_s (α_fρ_f)/m_f.
 /// - Logarithms use α̃ = max(α_s, alpha_floor) (floor 1e-6, SedFoam's alphaSmall).
 /// - Stability (measured, tests/validation/test_settling_column.cpp): with the consistent factor 2
 ///   the coupling of the upwind sediment flux with the symmetric pressure gradient lets pressure
-///   oscillations grow in a settling suspension (max |u_f| 0.014 → 0.4 m/s within 0.3 s in the
-///   talk's settling column, α_s0 0.2, ω_s 0.1 m/s, with or without the factor, smaller Δt not
-///   helping); the talk's mixture Shepard filter, "to damp pressure oscillation", every 10 steps
+///   oscillations grow in a settling suspension (max |u_f| 0.014 → 0.4 m/s within 0.3 s in
+///   their settling column, α_s0 0.2, ω_s 0.1 m/s, with or without the factor, smaller Δt not
+///   helping); their mixture Shepard filter, "to damp pressure oscillation", every 10 steps
 ///   keeps them at the level of the physical back-flow. two_phase therefore filters by default.
-/// - Sediment stress: the talk's form Σ V_b [τ_a + τ_b][1 + ½ ln(α_b/α_a)]·∇W for the isotropic
+/// - Sediment stress: Shi & Yu's form Σ V_b [τ_a + τ_b][1 + ½ ln(α_b/α_a)]·∇W for the isotropic
 ///   part −(p_s/ρ_s) δ; the viscous part ν_sed (∇u_s + ∇u_sᵀ) through a Morris pair Laplacian
-///   (weight w_ab = 2α̃_b/(α̃_a + α̃_b)). Measured: with the talk's nested form (velocity gradients,
+///   (weight w_ab = 2α̃_b/(α̃_a + α̃_b)). Measured: with Shi & Yu's nested form (velocity gradients,
 ///   then the stress sum) the friction viscosity of a bed at rest (ν_s at its cap 0.1 m²/s)
 ///   let pressure noise grow 4.5× and the kinetic energy 60× over 80 √(H/g) above a settled bed
 ///   (tests/validation/test_settled_bed.cpp, full); with the pair Laplacian it stays bounded.
@@ -149,7 +149,7 @@ struct two_phase_rates {
       }
       const Real c_ab = Real(0.5) * (c_a + eos.sound_speed(q_b, alpha_b));
       // water viscosity with the intrinsic water densities ρ_f = α_fρ_f/(1 − α_s) and "masses" ρ_f V:
-      // for uniform α_s this is the talk's (1/(α_fρ_f)) ∇·(α_fρ_f ν ∇u_f) = ν ∇²u_f, and a wall
+      // for uniform α_s this is Shi & Yu's (1/(α_fρ_f)) ∇·(α_fρ_f ν ∇u_f) = ν ∇²u_f, and a wall
       // (α_s = 0) pairs with a fluid particle as in the single-phase solver
       visc += viscosity.acceleration(
           closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, rho_f_a, rho_f_b, rho_f_b * vol_b, c_ab, h});
@@ -175,7 +175,7 @@ flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
       if constexpr (HasStress || Turbulence::enabled) {
         const Real ln_ratio = std::log(alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor) - la;
         if constexpr (HasStress) {
-          // isotropic part of the talk's sediment stress sum, τ_s = −(p_s/ρ_s) δ
+          // isotropic part of Shi & Yu's sediment stress sum, τ_s = −(p_s/ρ_s) δ
           const Real ps_b = v.template data<fields::sediment_pressure>()[b];
           stress_s -= grad_w * (vol_b * (Real(1) + Real(0.5) * ln_ratio) * (ps_a + ps_b) * inv_rho_s);
           // viscous part (1/α_s) ∇·(α_s ν_sed ∇u_s) as a pair Laplacian (Morris form), weighted

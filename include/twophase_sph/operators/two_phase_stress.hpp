@@ -7,12 +7,12 @@
 ///   T_f = (α_fρ_f) ν_t,f (G_f + G_fᵀ)             (partial stress in Pa, fields::water_stress).
 /// Wall particles hold zero (the rates pass mirrors the sediment state at walls).
 ///
-/// Decision on the units of τ (MODEL.md open point): the talk's τ^0 and τ^SPS are kinematic
+/// Decision on the units of τ (docs/model.md): Shi & Yu's τ^0 and τ^SPS are kinematic
 /// (ν × strain). The water term (1/(α_fρ_f)) ∂[α_fρ_f τ_f]/∂x_j is discretised as
 /// (1/(α_fρ_f)_a) Σ_b V_b (T_a + T_b)·∇_aW_ab with the partial stress T = α_fρ_f τ (Pa), and the
-/// sediment term, (1/(α_sρ_s)) ∂[α_sρ_s τ_s]/∂x_j = ∂τ_s/∂x_j + τ_s ∂ln α_s/∂x_j, as the talk's
+/// sediment term, (1/(α_sρ_s)) ∂[α_sρ_s τ_s]/∂x_j = ∂τ_s/∂x_j + τ_s ∂ln α_s/∂x_j, as Shi & Yu's
 /// Σ_b V_b [τ_s,a + τ_s,b][1 + ½ ln(α_s,b/α_s,a)]·∇_aW_ab with the kinematic τ_s: then both
-/// sums have units of acceleration, and the talk's "τ_s/(α_sρ_s)" is read as τ_s^kinematic.
+/// sums have units of acceleration, and their "τ_s/(α_sρ_s)" is read as τ_s^kinematic.
 /// The rates pass applies this form to the isotropic part −(p_s/ρ_s) δ; the viscous part
 /// ν_sed (∇u_s + ∇u_sᵀ) goes through a Morris-type pair Laplacian instead (see
 /// two_phase_rates.hpp: the nested-gradient form let pressure noise grow over a settled bed).

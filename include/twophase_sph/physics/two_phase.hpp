@@ -9,7 +9,7 @@
 /// | tps::viscosity<V> (water) | closures::artificial_monaghan, laminar_morris | artificial_monaghan |
 /// | tps::density_diffusion<D> (on ρ_f) | closures::no_density_diffusion, delta_sph_molteni, delta_sph_fourtakas | no_density_diffusion |
 /// | tps::drag<D> | closures::hindered_settling_drag | hindered_settling_drag |
-/// | tps::sediment_flux<F> | closures::rusanov_flux, slip_upwind_flux (the talk's) | rusanov_flux |
+/// | tps::sediment_flux<F> | closures::rusanov_flux, slip_upwind_flux (Shi & Yu's) | rusanov_flux |
 /// | tps::sediment_pressure<P> | closures::no_sediment_pressure, contact_pressure, contact_and_collision_pressure | no_sediment_pressure |
 /// | tps::turbulence<T> | closures::no_turbulence, damped_smagorinsky | no_turbulence |
 /// | tps::density_filter<F> | filters::none, filters::shepard (the mixture Shepard filter) | filters::shepard (every 10 steps: see operators/two_phase_rates.hpp, "Stability") |

@@ -3,7 +3,7 @@
 ///        hydrostatic initial pressure p(x, z) = |g| ∫_z^{surface} ρ_m(x, z') dz',
 ///        ρ_m = (1 − α_s) ρ_f0 + α_s ρ_s.
 ///
-/// - settling_column_2d: the talk's 1-D settling test as a 2-D column periodic in x
+/// - settling_column_2d: Shi & Yu's 1-D settling test as a 2-D column periodic in x
 ///   (a cos² bump of α_s between z = 0.1 and 0.5 m, free surface at 0.5 m, wall at z = 0);
 /// - still_water_with_sediment: a tank of still water with α_s uniform or linear in z;
 /// - sand_dump_2d: a tank of water with a block of sediment–water mixture near the surface;
@@ -48,7 +48,7 @@ void set_sediment(scene<Dim, Real>& s, const std::function<double(const vec<Dim,
   }
 }
 
-/// The initial profile of the talk's settling test: (α0/2)[1 − cos(2π (z − z0)/L)] on
+/// The initial profile of Shi & Yu's settling test: (α0/2)[1 − cos(2π (z − z0)/L)] on
 /// [z0, z0 + L], 0 elsewhere (z0 = 0.1 m, L = 0.4 m: peak α0 at 0.3 m).
 inline double settling_bump(double z, double alpha0, double z0 = 0.1, double length = 0.4) {
   if (z < z0 || z > z0 + length) return 0.0;
@@ -69,7 +69,7 @@ struct settling_column_geometry {
   }
 };
 
-/// The talk's 1-D settling test: a column periodic in x, bottom wall at z = 0, free surface at
+/// Shi & Yu's 1-D settling test: a column periodic in x, bottom wall at z = 0, free surface at
 /// `height`, α_s = settling_bump(z, alpha0).
 template <class Real>
 scene<2, Real> settling_column_2d(const settling_column_geometry& c) {
@@ -123,7 +123,7 @@ struct sand_dump_geometry {
 };
 
 /// A 2-D tank of still water with a block of sediment–water mixture (α_s = alpha0) under the
-/// surface at mid-length: the sand-dumping case of the talk, released at rest.
+/// surface at mid-length: the sand-dumping case of Shi & Yu (2017, SPHERIC talk), released at rest.
 template <class Real>
 scene<2, Real> sand_dump_2d(const sand_dump_geometry& d) {
   d.validate();
@@ -144,7 +144,7 @@ scene<2, Real> sand_dump_2d(const sand_dump_geometry& d) {
 }
 
 /// The initial profile of the Pham Van Bang et al. (2008) column as packaged in SedFoam's
-/// 1DSedim tutorial (CLOSURE_SOURCES.md §3g): α_s = 0.25 [1 − tanh((z − 0.054)/w)], w = 0.6 mm,
+/// 1DSedim tutorial: α_s = 0.25 [1 − tanh((z − 0.054)/w)], w = 0.6 mm,
 /// i.e. 0.5 below 0.049 m, 0.25 at 0.054 m, below 0.02 above 0.055 m.
 inline double pham_van_bang_profile(double z) { return 0.25 * (1 - std::tanh((z - 0.054) / 0.0006)); }
 

@@ -86,8 +86,8 @@ scene<3, Real> spheric_test2(Real dx, int layers = 3) {
   return s;
 }
 
-/// The throughput reference case of DualSPHysics (examples/main/01_DamBreak, as described in
-/// the project's PERFORMANCE.md): tank 1.6 × 0.67 × 0.4 m with walls on the bottom and four sides,
+/// The throughput reference case of DualSPHysics (examples/main/01_DamBreak; docs/gpu.md compares
+/// the two codes on it): tank 1.6 × 0.67 × 0.4 m with walls on the bottom and four sides,
 /// water 0.4 × 0.67 × 0.3 m at the x = 0 end, a building 0.12 × 0.12 × 0.45 m on the floor with its
 /// corner at (0.9, 0.24, 0); walls `layers` thick (one in DualSPHysics' case).
 template <class Real>

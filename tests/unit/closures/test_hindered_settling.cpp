@@ -1,7 +1,7 @@
 // Tests of closures/sediment/hindered_settling.hpp: a uniform suspension in still water reaches
 // the hindered terminal slip the drag is built for (drag γ α_s w balances the buoyant weight
 // α_s α_f (ρ_s − ρ_f) g to round-off), the dilute limit is (ρ_s − ρ_f) g / ω_s, and the grain-size
-// formulas reproduce the reference table of CLOSURE_SOURCES.md §2.3 (rounded there to 0.1 mm/s,
+// formulas reproduce a reference table computed with both formulas (rounded there to 0.1 mm/s,
 // so kTableTol = 0.05 mm/s).
 #include "catch_compat.hpp"
 

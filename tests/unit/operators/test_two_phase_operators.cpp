@@ -92,7 +92,7 @@ void flux_of_linear_profile() {
 
 TEST_CASE("sediment fluxes reproduce -div(alpha w) for a linear profile", "[operators][two_phase]") {
   SECTION("Rusanov (default)") { flux_of_linear_profile<tps::closures::rusanov_flux>(); }
-  SECTION("the talk's slip upwind") { flux_of_linear_profile<tps::closures::slip_upwind_flux>(); }
+  SECTION("Shi & Yu's slip upwind") { flux_of_linear_profile<tps::closures::slip_upwind_flux>(); }
 }
 
 template <template <int, class> class Flux>
@@ -119,7 +119,7 @@ void pairwise_exchange() {
 
 TEST_CASE("sediment volume is exchanged pairwise: the total rate vanishes", "[operators][two_phase]") {
   SECTION("Rusanov (default)") { pairwise_exchange<tps::closures::rusanov_flux>(); }
-  SECTION("the talk's slip upwind") { pairwise_exchange<tps::closures::slip_upwind_flux>(); }
+  SECTION("Shi & Yu's slip upwind") { pairwise_exchange<tps::closures::slip_upwind_flux>(); }
 }
 
 TEST_CASE("upwind momentum flux reproduces -(w.grad) u_s for a uniform slip", "[operators][two_phase]") {

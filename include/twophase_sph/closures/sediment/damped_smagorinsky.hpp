@@ -1,10 +1,10 @@
 /// \file damped_smagorinsky.hpp
-/// \brief The talk's turbulence closure for both phases: Smagorinsky eddy viscosity damped by
+/// \brief Shi & Yu's turbulence closure for both phases: Smagorinsky eddy viscosity damped by
 ///        the sediment,  ν_t,k = (C_s Δ)² |S_k| (1 − α_s/α_sm)^n,  |S| = √(2 S_ij S_ij),
 ///        τ_k^SPS = ν_t,k (∂_j u_k,i + ∂_i u_k,j),  k = f (water), s (sediment),
 ///        and the Schmidt number Sc of the turbulent-suspension terms.
 ///
-/// Parameter sources (CLOSURE_SOURCES.md §2.5, §2.4, §2.12; the paper's own values are unknown):
+/// Parameter sources (docs/model.md; the paper's own values are unknown):
 /// C_s = 0.12 (Dalrymple & Rogers 2006); α_sm = 0.58, the maximum packing of the contact
 /// pressure, so that ν_t vanishes in a packed bed; n = 1 (SedFoam's analogous expoLM = 1);
 /// Sc = 1 (common range 0.5–1); Δ = dx (set by the simulation).

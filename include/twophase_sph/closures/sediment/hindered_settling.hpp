@@ -1,11 +1,11 @@
 /// \file hindered_settling.hpp
 /// \brief Interphase drag with hindered settling, and settling velocities from grain size.
 ///
-/// Decision (MODEL.md open point "drag γ", derivation in CLOSURE_SOURCES.md §2.3): the drag on the
+/// Decision (docs/model.md, open point "drag γ"): the drag on the
 /// sediment per unit sediment volume is γ (u_f − u_s) with
 ///   γ(α_s) = (ρ_s − ρ_f) g (1 − α_s)^(2−n) / ω_s,   n = 2.65,
 /// the form for which a uniform suspension in still water settles with the hindered slip
-/// w(α_s) = ω_s (1 − α_s)^(n−1): the slip exponent 1.65 of the talk's 1-D settling law. The
+/// w(α_s) = ω_s (1 − α_s)^(n−1): the slip exponent 1.65 of Shi & Yu's 1-D settling law. The
 /// relaxation time ρ_s/γ (1e-4 … 1e-2 s for sand) must be resolved or treated semi-analytically:
 /// the two-phase integrator integrates the drag exactly over each step (integrators/
 /// two_phase_predictor_corrector.hpp), so it does not limit Δt.
@@ -30,7 +30,7 @@ struct hindered_settling_drag {
     Real rho_f = Real(1000);   ///< water (kg/m³)
     Real g = Real(9.81);       ///< gravity (m/s²)
     Real omega_s = Real(0.02); ///< single-grain settling velocity (m/s); see settling_velocity_*
-    Real n = Real(2.65);       ///< hindrance exponent (Wen & Yu 1966; the talk's 1.65 = n − 1)
+    Real n = Real(2.65);       ///< hindrance exponent (Wen & Yu 1966; Shi & Yu's 1.65 = n − 1)
     Real alpha_cap = Real(0.635);  ///< α_s used at most in (1 − α_s)^(2−n) (random close packing)
     /// > 0: the dilute drag coefficient γ0 (kg/(m³ s)) itself, overriding (ρ_s − ρ_f) g / ω_s.
     Real gamma0 = Real(0);

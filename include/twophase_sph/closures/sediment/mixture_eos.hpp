@@ -1,5 +1,5 @@
 /// \file mixture_eos.hpp
-/// \brief The mixture equation of state of Shi, Yu & Dalrymple (2017) (the talk's "novel EOS"):
+/// \brief The mixture equation of state of Shi, Yu & Dalrymple (2017) (their SPHERIC talk's "novel EOS"):
 ///   ρ* = α_fρ_f + α_s ρ_f0,   p = (ρ_f0 c0² / ξ) · (ρ*/(α_fρ_f)) · [(ρ*/ρ_f0)^ξ − 1],  ξ = 7.
 /// Sediment is incompressible, so only the water in a particle can be compressed; at rest with
 /// uncompressed water (α_fρ_f = (1 − α_s) ρ_f0) ρ* = ρ_f0 and p = 0 whatever α_s, and with no
@@ -16,9 +16,9 @@ namespace twophase_sph::closures {
 template <class Real>
 struct mixture_tait {
   struct params {
-    Real rho_f0 = Real(1000);  ///< water reference density (kg/m³), the talk's value
+    Real rho_f0 = Real(1000);  ///< water reference density (kg/m³), Shi & Yu's value
     Real c0 = Real(20);        ///< numerical sound speed (m/s): ≥ 10 max|u| and ≥ 10 √(gH)
-    Real xi = Real(7);         ///< the talk's exponent
+    Real xi = Real(7);         ///< Shi & Yu's exponent
   };
   static constexpr const char* name = "mixture_tait";
   params prm;

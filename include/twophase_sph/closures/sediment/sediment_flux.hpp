@@ -3,7 +3,7 @@
 ///        g = ∇_aW_ab, which points from a to b). The rates pass sums
 ///        dV_s,a/dt = −V_a Σ_b V_b Φ_ab, with Φ_ab = −Φ_ba, so Σ V_s is conserved to round-off.
 ///
-/// - `slip_upwind_flux` — the talk's "modified upwind scheme": Φ = 2 {α_a max[w_a·g, 0] +
+/// - `slip_upwind_flux` — Shi & Yu's "modified upwind scheme": Φ = 2 {α_a max[w_a·g, 0] +
 ///   α_b min[w_b·g, 0]}, upwind along the slip. The factor 2: an upwind sum uses only the
 ///   upstream half of the kernel support and approximates ½ ∇·(α_s w) (unit-tested).
 /// - `rusanov_flux` (default) — centred flux plus a local Lax–Friedrichs dissipation with the

@@ -1,15 +1,15 @@
 /// \file sediment_pressure.hpp
-/// \brief Sediment pressure p_s and the frictional sediment viscosity ν_s of the talk:
+/// \brief Sediment pressure p_s and the frictional sediment viscosity ν_s of Shi & Yu (2017, SPHERIC talk):
 ///   p_s = Fr (α_s − α_*)^r / (α^* − α_s)^s              (enduring contact, α_s > α_*)
 ///       + b² α_s² / (α_s0 − α_s)² · (μ_f + a ρ_s d² |S_s|) |S_s|   (collision/friction)
 ///   ν_s = η p_s / (ρ_s |S_s|)
 ///
-/// Decisions (MODEL.md "regularisation"): the denominators are floored, (α^* − α_s) at
+/// Decisions (docs/model.md, "regularisation"): the denominators are floored, (α^* − α_s) at
 /// `contact_floor` = 0.005 and (α_s0 − α_s) at `collision_floor`; (OpenFOAM's alphaDeltaMin
 /// 0.05 would equal α^* − α_* = 0.05 of these values and cap p_s at 20 Pa, too little to carry
 /// a bed: a 5 cm sand bed needs ≈ 450 Pa, reached at α_s ≈ 0.56 with the floor 0.005);
 /// |S_s| is floored at `strain_floor` = 1e-4 1/s and ν_s capped at `nu_max` = 0.1 m²/s
-/// (SedFoam's D_small and nuMax, CLOSURE_SOURCES.md §2.6). Parameter sources: Fr, r, s, α_*, α^*
+/// (SedFoam's D_small and nuMax, docs/model.md). Parameter sources: Fr, r, s, α_*, α^*
 /// from SedFoam's sheet-flow tutorial [verified]; η = sin 30° (GPUSPH's Spinewine case
 /// [verified]); a, b, α_s0 are not known from the paper: b = 1, a = 0.1, α_s0 = 0.6 are
 /// placeholders to be replaced when the source is available (SedFoam's inactive B_φ = 1,
