@@ -1,11 +1,11 @@
 // Tests of support/settling_characteristics.hpp, the exact (characteristics) solution of the 1-D
 // hindered-settling test for forms A, B, C, against the independent Python reference
-// shared/validation/settling_1d_reference.py (written separately, pure Python):
-//   [out]  numbers printed in shared/validation/settling_1d_reference_output.txt, i.e. the output
+// tests/data/settling_1d_reference.py (written separately, pure Python):
+//   [out]  numbers printed in tests/data/settling_1d_reference_output.txt, i.e. the output
 //          of `python3 settling_1d_reference.py`;
 //   [run]  numbers from running the reference's own functions (exact_profile + interp, unchanged)
-//          from the repository's parent folder /work:
-//            /usr/bin/python3 -c 'import sys; sys.path.insert(0, "shared/validation")
+//          from the repository root:
+//            python3 -c 'import sys; sys.path.insert(0, "tests/data")
 //            import settling_1d_reference as r
 //            for A, f in ((0.1, "B"), (0.1, "C"), (0.3, "A"), (0.3, "B"), (0.3, "C")):
 //              p, s = r.exact_profile(A, 0.2, f)
