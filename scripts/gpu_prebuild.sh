@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds, on this (GPU-less) machine, CUDA binaries still owed a GPU run and stages them in
+# Builds, on this (GPU-less) machine, the CUDA binaries of a GPU run and stages them in
 # .gpubin/ (git-ignored through .git/info/exclude) to copy to the GPU machine, so that a GPU
 # run spends its minutes running rather than compiling:
 #   scripts/gpu_prebuild.sh [validation|profile]     (default validation)

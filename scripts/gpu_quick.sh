@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A short GPU check for when device time is scarce: builds a chosen set of test targets and the
+# A short GPU check for when GPU time is scarce: builds a chosen set of test targets and the
 # neighbour benchmark with the CUDA backend, runs them, and the benchmark at a few sizes.
 #   scripts/gpu_quick.sh OUT_DIR [targets...]
 set -uo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The validations still owed a GPU pass, in priority order, inside one device call:
+# The long validations on a GPU, in priority order, inside one time-boxed run:
 #   scripts/gpu_validation.sh OUT_DIR [budget_s]          (with .deps from scripts/stage_deps.sh)
 # 1. the two-phase settling column (CI label) and the 2D Poiseuille flow (CI label);
 # 2. SPHERIC test 2 at dx 0.02 m against the Kleefsman et al. (2005) gauge heights;
@@ -18,7 +18,7 @@ gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 cmake -S . -B build/gpu "${gen[@]}" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=CUDA -DCMAKE_CUDA_ARCHITECTURES=90 \
   -DTWOPHASE_SPH_DEPS_DIR="$PWD/.deps" -DTWOPHASE_SPH_WERROR=ON -DTWOPHASE_SPH_ENABLE_TESTS=ON \
   -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=OFF > "$out/configure.log" 2>&1 || { tail -40 "$out/configure.log"; exit 1; }
-# GPU_VALIDATION_STAGES=ci: only the two CI-label tests (when little device time is left)
+# GPU_VALIDATION_STAGES=ci: only the two CI-label tests (when little GPU time is left)
 stages=${GPU_VALIDATION_STAGES:-all}
 targets=(validation_test_settling_column validation_test_poiseuille_2d)
 [ "$stages" = all ] && targets+=(validation_test_hydrostatic validation_test_dam_break_2d spheric_test2_3d)
@@ -38,7 +38,7 @@ fi
 timeout $(( $(left) - 20 )) ctest --test-dir build/gpu -R "^validation_test_(settling_column|poiseuille_2d)$" -j2 \
   --output-on-failure > "$out/ctest_ci.log" 2>&1
 echo "== CI-label tests rc=$? at $(( $(date +%s) - start )) s"; grep -E "Test +#|tests passed" "$out/ctest_ci.log"
-# decomposed runs with CUDA ranks (MPI): built after the owed tests, so that a failure here costs nothing else
+# decomposed runs with CUDA ranks (MPI): built after the tests above, so that a failure here costs nothing else
 mpi_ok=0
 (cmake --build build/gpu -j"$(nproc)" --target mpi_test_decomposed_runs > "$out/build_mpi.log" 2>&1 && echo built) | grep -q built \
   && mpi_ok=1 || { echo "== MPI test build failed or MPI absent:"; grep -E 'error|MPI' "$out/build_mpi.log" | head -20; }
