@@ -9,7 +9,7 @@
 # 12 MB and the ~55 MB profile set to 19 MB), so that both travel as one copy of .gpubin_pack
 # under 64 MiB with the ~11 MB tree; a command on the GPU machine then starts with
 #   rm -rf .gpubin && mkdir .gpubin && tar -C .gpubin -xzf .gpubin_pack/<set>.tar.gz && ...
-# Same CUDA 13.0 toolkit and sm_90 as the device machine; the CUDA runtime is linked statically.
+# Same CUDA 13.0 toolkit and sm_90 as the GPU machine; the CUDA runtime is linked statically.
 # The binaries need the device's own libhdf5_serial.so.103 and libmpi.so.40 (same sonames on
 # Debian 12 and Ubuntu 24.04); gpu_prebuilt_run.sh checks with ldd and says what is missing.
 set -euo pipefail

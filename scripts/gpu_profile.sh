@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# GPU calls for the performance issue: ceilings, the builds of the neighbour loop against each
+# GPU performance runs: ceilings, the builds of the neighbour loop against each
 # other, an Nsight Compute profile of the rates kernels, the scaling with N and the accuracy sweep.
 #   scripts/gpu_profile.sh OUT_DIR [budget_s] [parts]  (with .deps, staged by scripts/stage_deps.sh,
 #                                                   or .gpubin from scripts/gpu_prebuild.sh: no compiling)
 # parts: a comma list of throughput, ncu, scaling, accuracy (default throughput,ncu,accuracy), so
-# that two calls can share the work when one call's 10 minutes do not hold it all; the variable
+# that two runs can share the work when one run's time limit does not hold it all; the variable
 # PROFILE_PHYSICS narrows the throughput part to some physics (see below).
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
 # physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
