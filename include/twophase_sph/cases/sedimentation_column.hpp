@@ -1,7 +1,7 @@
 /// \file sedimentation_column.hpp
 /// \brief The dense sedimentation case of Pham Van Bang et al. (2008) (docs/validation.md):
 ///        its physics, parameters, accelerated clock and interface heights, shared by
-///        examples/05_sedimentation_column and tests/validation/test_sedimentation_column.cpp.
+///        examples/06_sedimentation_column and tests/validation/test_sedimentation_column.cpp.
 ///
 /// Material (SedFoam's 1DSedim): d = 290 µm, ρ_s = 1050 kg/m³ in a fluid of ρ_f = 950 kg/m³,
 /// ν_f = 2.105e-5 m²/s. Closures: Stokes drag γ0 = 18 μ/d² (Re_p ~ 1e-3), hindrance so that the
