@@ -41,6 +41,8 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
   using fields = field_list<Tags...>;
   using space = Space;
   using view_type = particle_view<Dim, Real, fields>;
+  /// The view of a const set: pointers to const.
+  using const_view_type = particle_view<Dim, Real, fields, true>;
   template <class T>
   using vector_type = typename Space::template vector<T>;
   template <class Tag>
@@ -77,6 +79,13 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
   /// A trivially copyable view of the raw pointers (invalidated by resize and reorder).
   view_type view() {
     view_type v;
+    v.size = size_;
+    (fill_slot<Tags>(v), ...);
+    return v;
+  }
+  /// A read-only view (pointers to const) of the same memory.
+  const_view_type view() const {
+    const_view_type v;
     v.size = size_;
     (fill_slot<Tags>(v), ...);
     return v;
@@ -162,6 +171,12 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
   void fill_slot(view_type& v) {
     auto& slot = static_cast<detail::field_slot<Tag, Dim, Real>&>(v);
     auto& st = std::get<index_of<Tag>>(storage_);
+    for (int c = 0; c < extent_v<Tag, Dim>; ++c) slot.component[c] = thrust::raw_pointer_cast(st[c].data());
+  }
+  template <class Tag>
+  void fill_slot(const_view_type& v) const {
+    auto& slot = static_cast<detail::field_slot<Tag, Dim, Real, true>&>(v);
+    const auto& st = std::get<index_of<Tag>>(storage_);
     for (int c = 0; c < extent_v<Tag, Dim>; ++c) slot.component[c] = thrust::raw_pointer_cast(st[c].data());
   }
   template <class Tag>

@@ -15,22 +15,26 @@
 namespace twophase_sph {
 
 namespace detail {
-/// The raw pointers of one field: one per component (structure of arrays).
-template <class Tag, int Dim, class Real>
+/// The raw pointers of one field: one per component (structure of arrays); pointers to const
+/// in a read-only view.
+template <class Tag, int Dim, class Real, bool ReadOnly = false>
 struct field_slot {
-  component_t<Tag, Dim, Real>* component[extent_v<Tag, Dim>];
+  using value_type = std::conditional_t<ReadOnly, const component_t<Tag, Dim, Real>, component_t<Tag, Dim, Real>>;
+  value_type* component[extent_v<Tag, Dim>];
 };
 }  // namespace detail
 
-template <int Dim, class Real, class Fields>
+template <int Dim, class Real, class Fields, bool ReadOnly = false>
 struct particle_view;
 
 /// Raw pointers to every field of `Fields` plus the particle count.
 /// \tparam Dim 2 or 3.  \tparam Real float or double.  \tparam Fields a field_list of unique tags.
+/// \tparam ReadOnly true: pointers to const (a view of a const particle_set): `load` works,
+///         `store` and `ref` used for writing do not compile.
 /// The pointers refer to the memory of the particle_set that made the view; a reorder or resize
 /// of that set invalidates the view (make a new one).
-template <int Dim, class Real, class... Tags>
-struct particle_view<Dim, Real, field_list<Tags...>> : detail::field_slot<Tags, Dim, Real>... {
+template <int Dim, class Real, class... Tags, bool ReadOnly>
+struct particle_view<Dim, Real, field_list<Tags...>, ReadOnly> : detail::field_slot<Tags, Dim, Real, ReadOnly>... {
   static_assert(Dim == 2 || Dim == 3, "twophase_sph: Dim must be 2 or 3");
   static_assert(std::is_floating_point_v<Real>, "twophase_sph: Real must be a floating-point type");
   static_assert(fields_are_unique<field_list<Tags...>>::value,
@@ -38,14 +42,15 @@ struct particle_view<Dim, Real, field_list<Tags...>> : detail::field_slot<Tags, 
   static constexpr int dim = Dim;
   using real_type = Real;
   using fields = field_list<Tags...>;
+  static constexpr bool read_only = ReadOnly;
 
   int size = 0;  ///< number of particles
 
   /// Pointer to component c of field Tag.
   template <class Tag>
-  TWOPHASE_SPH_FORCEINLINE component_t<Tag, Dim, Real>* data(int c = 0) const {
+  TWOPHASE_SPH_FORCEINLINE auto* data(int c = 0) const {
     static_assert(has_field_v<Tag, fields>, "twophase_sph: this particle_view has no such field");
-    return static_cast<const detail::field_slot<Tag, Dim, Real>&>(*this).component[c];
+    return static_cast<const detail::field_slot<Tag, Dim, Real, ReadOnly>&>(*this).component[c];
   }
 };
 

@@ -6,7 +6,7 @@
 /// simulations compile without it.
 #pragma once
 
-#include "twophase_sph/simulation_diagnostics.hpp"
+#include "twophase_sph/core/errors.hpp"
 
 #include <cstdint>
 #include <sstream>

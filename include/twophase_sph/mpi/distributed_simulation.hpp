@@ -26,6 +26,7 @@
 #include "twophase_sph/mpi/observables.hpp"
 #include "twophase_sph/mpi/particle_packing.hpp"
 #include "twophase_sph/mpi/slab_decomposition.hpp"
+#include "twophase_sph/scenes/mixture_hydrostatic.hpp"
 #include "twophase_sph/scenes/scene.hpp"
 #include "twophase_sph/simulation.hpp"
 
@@ -229,6 +230,14 @@ class distributed_simulation {
     return slab_decomposition<Dim, Real>::balanced(s.box, support, axis, comm.size(), counts);
   }
 
+  /// True when the t = 0 state needs the mixture's hydrostatic pressure of the whole scene
+  /// (sediment and no pressure given): a rank's part of a column cannot integrate the column.
+  static bool needs_mixture_pressure(const scenes::scene<Dim, Real>& s) {
+    if constexpr (!Physics::is_two_phase) return false;
+    return s.pressure.empty() && std::any_of(s.sediment_fraction.begin(), s.sediment_fraction.end(),
+                                             [](Real a) { return a != Real(0); });
+  }
+
   /// The t = 0 state of the scene particles in this rank's slab, with their ids in the scene.
   static host_set local_state(const scenes::scene<Dim, Real>& s, const parameters& p,
                               const slab_decomposition<Dim, Real>& slabs, int rank) {
@@ -238,7 +247,12 @@ class distributed_simulation {
       const Real x = s.box.wrap(s.position[std::size_t(i)])[v.axis];
       if (v.owner_of_column(v.column_of(x)) == rank) mine.push_back(i);
     }
-    host_set h = local_type::initial_state(s.subset(mine), p, true);
+    scenes::scene<Dim, Real> filled;
+    if (needs_mixture_pressure(s)) {
+      filled = s;
+      if constexpr (Physics::is_two_phase) scenes::set_mixture_pressure(filled, double(p.eos.rho_f0), double(p.rho_s));
+    }
+    host_set h = local_type::initial_state((needs_mixture_pressure(s) ? filled : s).subset(mine), p, true);
     auto& id = h.template component<fields::id>();
     for (std::size_t k = 0; k < mine.size(); ++k) id[k] = std::uint32_t(mine[k]);
     return h;

@@ -191,8 +191,8 @@ class halo_exchange final : public rank_link<Set> {
     auto policy = Space::policy(pool_);
     interior_flag_.resize(std::size_t(count));
     thrust::for_each(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(count),
-                     detail::mark_interior<Dim, Real, typename Set::view_type>{
-                         const_cast<Set&>(p).view(), box_, slabs_.view(thrust::raw_pointer_cast(first_columns_.data())),
+                     detail::mark_interior<Dim, Real, typename Set::const_view_type>{
+                         p.view(), box_, slabs_.view(thrust::raw_pointer_cast(first_columns_.data())),
                          comm_.rank(), rings, thrust::raw_pointer_cast(interior_flag_.data())});
     interior.resize(std::size_t(count));
     border.resize(std::size_t(count));

@@ -3,9 +3,8 @@
 ///        the extreme, counts add.
 #pragma once
 
+#include "twophase_sph/driver/diagnostics.hpp"
 #include "twophase_sph/mpi/communicator.hpp"
-#include "twophase_sph/simulation_diagnostics.hpp"
-#include "twophase_sph/two_phase_diagnostics.hpp"
 
 namespace twophase_sph::mpi {
 

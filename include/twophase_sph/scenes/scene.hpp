@@ -40,6 +40,10 @@ struct scene {
   /// ρ_f0 |g| (surface_level − z). Two-phase scenes with heavy sediment set the mixture's
   /// hydrostatic pressure here (see scenes/sediment_scenes.hpp).
   std::vector<Real> pressure;
+  /// The water and grain densities (kg/m³) that `pressure` holds the mixture's hydrostatic
+  /// pressure for (set with it by scenes::set_sediment and scenes::set_mixture_pressure; 0: not
+  /// recorded). A two-phase simulation refuses parameters with other densities.
+  double pressure_rho_f0 = 0, pressure_rho_s = 0;
 
   /// Sets wall_normal and wall_distance of every wall particle from the fluid region [lo, hi]:
   /// the surface point nearest to the particle (periodic axes of `box` are ignored).
@@ -70,6 +74,8 @@ struct scene {
     out.dx = dx;
     out.gravity = gravity;
     out.surface_level = surface_level;
+    out.pressure_rho_f0 = pressure_rho_f0;
+    out.pressure_rho_s = pressure_rho_s;
     auto pick = [&](const auto& from, auto& to) {
       if (from.empty()) return;
       to.reserve(indices.size());

@@ -10,6 +10,7 @@
 /// - sedimentation_column_2d: the dense sedimentation experiment of Pham Van Bang et al. (2008).
 #pragma once
 
+#include "twophase_sph/scenes/mixture_hydrostatic.hpp"
 #include "twophase_sph/scenes/scene.hpp"
 #include "twophase_sph/scenes/tank_scenes.hpp"
 
@@ -20,7 +21,8 @@
 namespace twophase_sph::scenes {
 
 /// Sets the sediment fraction of every fluid particle from alpha(x) (walls 0) and the
-/// hydrostatic mixture pressure of every particle (Simpson's rule, 64 intervals per column).
+/// hydrostatic mixture pressure of every particle (scenes::mixture_column_pressure), and records
+/// rho_f0 and rho_s as the densities of that pressure (the simulation's parameters must agree).
 /// \param alpha α_s(x), in [0, 1).
 template <int Dim, class Real>
 void set_sediment(scene<Dim, Real>& s, const std::function<double(const vec<Dim, Real>&)>& alpha, double rho_f0,
@@ -32,20 +34,15 @@ void set_sediment(scene<Dim, Real>& s, const std::function<double(const vec<Dim,
   for (std::size_t i = 0; i < n; ++i) {
     const bool fluid = s.kind[i] == std::uint8_t(fields::particle_kind::fluid);
     if (fluid) s.sediment_fraction[i] = Real(alpha(s.position[i]));
-    const double z0 = double(s.position[i][Dim - 1]), z1 = double(s.surface_level);
-    if (z1 <= z0) continue;
-    const int m = 64;
-    const double dz = (z1 - z0) / m;
-    double sum = 0;
-    for (int k = 0; k <= m; ++k) {
-      vec<Dim, Real> x = s.position[i];
-      x[Dim - 1] = Real(z0 + k * dz);
-      const double a = x[Dim - 1] >= Real(0) ? alpha(x) : 0.0;
-      const double rho_m = (1 - a) * rho_f0 + a * rho_s;
-      sum += rho_m * (k == 0 || k == m ? 1 : (k % 2 ? 4 : 2));
-    }
-    s.pressure[i] = Real(g * sum * dz / 3);
+    s.pressure[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g,
+                                                       rho_f0, rho_s, [&](Real z) {
+                                                         vec<Dim, Real> x = s.position[i];
+                                                         x[Dim - 1] = z;
+                                                         return alpha(x);
+                                                       }));
   }
+  s.pressure_rho_f0 = rho_f0;
+  s.pressure_rho_s = rho_s;
 }
 
 /// The initial profile of the talk's settling test: (α0/2)[1 − cos(2π (z − z0)/L)] on

@@ -1,0 +1,63 @@
+/// \file two_phase_parameters.hpp
+/// \brief The run-time parameters of a two-phase simulation (driver/two_phase_model.hpp).
+#pragma once
+
+#include "twophase_sph/closures/sediment/mixture_eos.hpp"
+#include "twophase_sph/core/vector.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace twophase_sph {
+
+/// Run-time parameters of a two-phase simulation with physics P (defaults in brackets).
+/// The grain density `rho_s` and the water density `eos.rho_f0` are the single source of these
+/// constants: the simulation copies them into the drag and sediment-pressure parameters.
+template <int Dim, class Real, class Physics>
+struct two_phase_parameters {
+  Real h_over_dx = Real(1.3);  ///< smoothing length over lattice spacing [1.3, GPUSPH]
+  typename closures::mixture_tait<Real>::params eos{};
+  typename Physics::template viscosity<Dim, Real>::params viscosity{};
+  /// δ-SPH parameters (the term acts on the intrinsic water density ρ_f = α_fρ_f/(1 − α_s)).
+  typename Physics::template density_diffusion<Dim, Real>::params diffusion{};
+  typename Physics::template drag<Real>::params drag{};
+  /// Sediment flux parameters (the hindrance exponent is copied from the drag).
+  typename Physics::template sediment_flux<Dim, Real>::params sediment_flux{};
+  typename Physics::template sediment_pressure<Real>::params sediment_pressure{};
+  /// Turbulence parameters (the filter width Δ is set to the scene's dx).
+  typename Physics::template turbulence<Dim, Real>::params turbulence{};
+  Real rho_s = Real(2650);        ///< grain density (kg/m³) [natural sand]
+  Real alpha_floor = Real(1e-6);  ///< α_s floor inside logarithms [SedFoam's alphaSmall]
+  vec<Dim, Real> body_force = vec<Dim, Real>::Zero();  ///< added to gravity, both phases (per unit mass)
+  Real cfl = Real(0.2);     ///< Courant factor of the adaptive step [0.2]
+  Real fixed_dt = Real(0);  ///< > 0: use this Δt instead of the adaptive one
+  int filter_period = 10;   ///< steps between mixture Shepard filters (if the physics has one) [10]
+  /// Bit d set: velocities along axis d are held at zero (both phases). For idealised tests only:
+  /// the 1-D settling column holds x (bit 0), because a dense suspension over clear water is
+  /// Rayleigh–Taylor unstable in 2-D, an instability the 1-D analytical solution excludes. [0]
+  unsigned held_axes = 0;
+  /// Sort the particles of each cell by id, so that a decomposed run equals the single-process
+  /// run bit for bit (see simulation_parameters::order_ties_by_id) [false]
+  bool order_ties_by_id = false;
+  /// Cells per support radius of the neighbour search (neighbours::cell_grid): 1 or 2. With 2 the
+  /// search tests about 1.8× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
+  /// agree with 1 to round-off (sums within a cell run in another order) [1]
+  int cells_per_support = 1;
+
+  void validate() const {
+    auto bad = [](const std::string& what) { throw std::invalid_argument("twophase_sph: parameter " + what); };
+    if (!(h_over_dx >= Real(1) && h_over_dx <= Real(3))) bad("h_over_dx must be in [1, 3]");
+    if (!(eos.rho_f0 > Real(0))) bad("eos.rho_f0 must be positive");
+    if (!(eos.c0 > Real(0))) bad("eos.c0 (sound speed) must be positive");
+    if (!(eos.xi >= Real(1))) bad("eos.xi must be >= 1");
+    if (!(rho_s > Real(0))) bad("rho_s (grain density) must be positive");
+    if (!(alpha_floor > Real(0) && alpha_floor < Real(0.01))) bad("alpha_floor must be in (0, 0.01)");
+    if (!(cfl > Real(0) && cfl <= Real(1))) bad("cfl must be in (0, 1]");
+    if (!(fixed_dt >= Real(0))) bad("fixed_dt must be >= 0 (0 = adaptive)");
+    if (filter_period < 1) bad("filter_period must be >= 1");
+    if (cells_per_support < 1 || cells_per_support > 2) bad("cells_per_support must be 1 or 2");
+    if (held_axes >= (1u << Dim) - 1u) bad("held_axes may hold at most Dim - 1 axes (bits below Dim)");
+  }
+};
+
+}  // namespace twophase_sph
