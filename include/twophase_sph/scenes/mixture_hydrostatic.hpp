@@ -9,10 +9,12 @@
 #include "twophase_sph/core/fields.hpp"
 #include "twophase_sph/scenes/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace twophase_sph::scenes {
@@ -35,35 +37,43 @@ double mixture_column_pressure(double z0, double z1, double g, double rho_f0, do
 }
 
 /// The hydrostatic mixture pressure of every particle of `s` (surface at s.surface_level) from
-/// the scene's own α_s: at a point of a column, the α_s of the fluid particle whose lattice cell
-/// holds it (0 where there is none).
+/// the scene's own α_s: at a height of a particle's column (the lattice cells of its horizontal
+/// position), the α_s of the fluid particle of that column nearest in height (0 in a column
+/// without fluid). A scene whose α_s is uniform gets the pressure set_sediment gives it.
 template <int Dim, class Real>
 std::vector<Real> mixture_hydrostatic_pressure(const scene<Dim, Real>& s, double rho_f0, double rho_s) {
   const double g = std::sqrt(double(norm2<Dim, Real>(s.gravity)));
   const double dx = double(s.dx);
-  auto cell = [dx](double x) { return long(std::floor(x / dx)); };
-  auto key = [](const long (&c)[3]) {
-    const long o = 1L << 20;
-    return (std::uint64_t(c[0] + o) << 42) | (std::uint64_t(c[1] + o) << 21) | std::uint64_t(c[2] + o);
+  auto column_of = [dx](const vec<Dim, Real>& x) {
+    std::uint64_t key = 0;
+    for (int d = 0; d < Dim - 1; ++d) key = (key << 32) | std::uint32_t(std::int32_t(std::floor(double(x[d]) / dx)));
+    return key;
   };
-  std::unordered_map<std::uint64_t, Real> alpha_of_cell;
+  using sample = std::pair<Real, Real>;  // (height, α_s) of a fluid particle
+  std::unordered_map<std::uint64_t, std::vector<sample>> columns;
   const std::size_t n = s.position.size();
-  for (std::size_t i = 0; i < n && !s.sediment_fraction.empty(); ++i) {
-    if (s.kind[i] != std::uint8_t(fields::particle_kind::fluid)) continue;
-    long c[3] = {0, 0, 0};
-    for (int d = 0; d < Dim; ++d) c[d] = cell(double(s.position[i][d]));
-    alpha_of_cell[key(c)] = s.sediment_fraction[i];
-  }
+  for (std::size_t i = 0; i < n && !s.sediment_fraction.empty(); ++i)
+    if (s.kind[i] == std::uint8_t(fields::particle_kind::fluid))
+      columns[column_of(s.position[i])].emplace_back(s.position[i][Dim - 1], s.sediment_fraction[i]);
+  for (auto& c : columns) std::sort(c.second.begin(), c.second.end());
   std::vector<Real> p(n, Real(0));
   for (std::size_t i = 0; i < n; ++i) {
-    long c[3] = {0, 0, 0};
-    for (int d = 0; d < Dim - 1; ++d) c[d] = cell(double(s.position[i][d]));
-    p[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0,
-                                              rho_s, [&](Real z) {
-                                                long at[3] = {c[0], c[1], c[2]};
-                                                at[Dim - 1] = cell(double(z));
-                                                const auto it = alpha_of_cell.find(key(at));
-                                                return it == alpha_of_cell.end() ? Real(0) : it->second;
+    const auto it = columns.find(column_of(s.position[i]));
+    if (it == columns.end()) {  // no fluid above or below: water
+      p[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0,
+                                                rho_s, [](Real) { return Real(0); }));
+      continue;
+    }
+    const std::vector<sample>& column = it->second;
+    p[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0, rho_s,
+                                              [&column](Real z) {
+                                                auto above = std::lower_bound(column.begin(), column.end(),
+                                                                              sample(z, Real(-1)));
+                                                if (above == column.end()) return column.back().second;
+                                                if (above == column.begin()) return above->second;
+                                                const auto below = above - 1;
+                                                return z - below->first < above->first - z ? below->second
+                                                                                            : above->second;
                                               }));
   }
   return p;
