@@ -10,10 +10,12 @@
 #include "twophase_sph/scenes/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -38,32 +40,45 @@ double mixture_column_pressure(double z0, double z1, double g, double rho_f0, do
 
 /// The hydrostatic mixture pressure of every particle of `s` (surface at s.surface_level) from
 /// the scene's own α_s: at a height of a particle's column (the lattice cells of its horizontal
-/// position), the α_s of the fluid particle of that column nearest in height (0 in a column
-/// without fluid). A scene whose α_s is uniform gets the pressure set_sediment gives it.
+/// position), the α_s of the fluid particle of that column nearest in height; a column without
+/// fluid (a side wall) takes the nearest column with fluid. A scene whose α_s is uniform gets the
+/// pressure set_sediment gives it.
 template <int Dim, class Real>
 std::vector<Real> mixture_hydrostatic_pressure(const scene<Dim, Real>& s, double rho_f0, double rho_s) {
+  using column_index = std::array<long, Dim - 1>;
+  using sample = std::pair<Real, Real>;  // (height, α_s) of a fluid particle
   const double g = std::sqrt(double(norm2<Dim, Real>(s.gravity)));
   const double dx = double(s.dx);
   auto column_of = [dx](const vec<Dim, Real>& x) {
-    std::uint64_t key = 0;
-    for (int d = 0; d < Dim - 1; ++d) key = (key << 32) | std::uint32_t(std::int32_t(std::floor(double(x[d]) / dx)));
-    return key;
+    column_index c{};
+    for (int d = 0; d < Dim - 1; ++d) c[std::size_t(d)] = long(std::floor(double(x[d]) / dx));
+    return c;
   };
-  using sample = std::pair<Real, Real>;  // (height, α_s) of a fluid particle
-  std::unordered_map<std::uint64_t, std::vector<sample>> columns;
+  std::map<column_index, std::vector<sample>> columns;
   const std::size_t n = s.position.size();
-  for (std::size_t i = 0; i < n && !s.sediment_fraction.empty(); ++i)
+  for (std::size_t i = 0; i < n; ++i)
     if (s.kind[i] == std::uint8_t(fields::particle_kind::fluid))
-      columns[column_of(s.position[i])].emplace_back(s.position[i][Dim - 1], s.sediment_fraction[i]);
+      columns[column_of(s.position[i])].emplace_back(s.position[i][Dim - 1],
+                                                     s.sediment_fraction.empty() ? Real(0) : s.sediment_fraction[i]);
   for (auto& c : columns) std::sort(c.second.begin(), c.second.end());
-  std::vector<Real> p(n, Real(0));
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto it = columns.find(column_of(s.position[i]));
-    if (it == columns.end()) {  // no fluid above or below: water
-      p[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0,
-                                                rho_s, [](Real) { return Real(0); }));
-      continue;
+  std::map<column_index, typename std::map<column_index, std::vector<sample>>::const_iterator> nearest_of;
+  auto nearest_column = [&columns, &nearest_of](const column_index& c) {
+    const auto known = nearest_of.find(c);
+    if (known != nearest_of.end()) return known->second;
+    auto best = columns.cbegin();
+    long best_distance = -1;
+    for (auto it = columns.cbegin(); it != columns.cend(); ++it) {
+      long distance = 0;
+      for (std::size_t d = 0; d < c.size(); ++d) distance = std::max(distance, std::abs(it->first[d] - c[d]));
+      if (best_distance < 0 || distance < best_distance) best = it, best_distance = distance;
     }
+    nearest_of.emplace(c, best);
+    return best;
+  };
+  std::vector<Real> p(n, Real(0));
+  for (std::size_t i = 0; i < n && !columns.empty(); ++i) {
+    auto it = std::as_const(columns).find(column_of(s.position[i]));
+    if (it == columns.cend()) it = nearest_column(column_of(s.position[i]));  // a side wall
     const std::vector<sample>& column = it->second;
     p[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0, rho_s,
                                               [&column](Real z) {
