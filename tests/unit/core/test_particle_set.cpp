@@ -1,6 +1,7 @@
 // Tests of core/particle_set.hpp and core/particle_view.hpp: only the listed fields are stored,
-// views are trivially copyable and reach the same memory on the device, reorder applies one
-// gather permutation to every field, copies between memory spaces keep every value.
+// views are trivially copyable and reach the same memory on the device (a const set's view is
+// read-only), reorder applies one gather permutation to every field, copies between memory
+// spaces keep every value.
 #include "catch_compat.hpp"
 
 #include <twophase_sph/core/particle_set.hpp>
@@ -9,6 +10,7 @@
 #include <thrust/iterator/counting_iterator.h>
 
 #include <type_traits>
+#include <utility>
 
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
@@ -35,7 +37,14 @@ TEST_CASE("particle_set stores exactly the fields it lists", "[core][particle_se
   STATIC_REQUIRE(set3::field_bytes_per_particle() == 24);
   STATIC_REQUIRE(std::is_trivially_copyable_v<set2::view_type>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<set3::view_type>);
+  STATIC_REQUIRE(std::is_trivially_copyable_v<set2::const_view_type>);
+  // a const set gives a read-only view: pointers to const, to the same memory
+  STATIC_REQUIRE(std::is_same_v<decltype(std::declval<const set2&>().view()), set2::const_view_type>);
+  STATIC_REQUIRE(std::is_same_v<decltype(std::declval<set2::const_view_type>().data<f::density>()), const float*>);
+  STATIC_REQUIRE(std::is_same_v<decltype(std::declval<set2::view_type>().data<f::density>()), float*>);
   set2 s(1000);
+  CHECK(std::as_const(s).view().data<f::velocity>(1) == s.view().data<f::velocity>(1));
+  CHECK(std::as_const(s).view().size == 1000);
   CHECK(s.size() == 1000);
   // fields + the 8-byte reorder scratch (allocated at the first reorder only)
   CHECK(s.memory_bytes() == 1000 * 24);
