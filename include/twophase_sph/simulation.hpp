@@ -58,7 +58,7 @@ struct simulation_parameters {
   typename closures::tait<Real>::params eos{};
   typename Physics::template viscosity<Dim, Real>::params viscosity{};
   typename Physics::template density_diffusion<Dim, Real>::params diffusion{};
-  /// Turbulence parameters (for SPS the filter width Δ is set to the scene's dx).
+  /// Turbulence parameters (for SPS the filter width Δ is the scene's dx, given in a closure_context).
   typename Physics::template turbulence<Dim, Real>::params turbulence{};
   vec<Dim, Real> body_force = vec<Dim, Real>::Zero();  ///< added to gravity (per unit mass)
   Real cfl = Real(0.2);        ///< Courant factor of the adaptive step [0.2]
@@ -283,8 +283,7 @@ class simulation {
   void evaluate_rates() {
     const viscosity_type visc{prm_.viscosity};
     const diffusion_type diff{prm_.diffusion};
-    turbulence_type turb{prm_.turbulence};
-    if constexpr (turbulence_type::enabled) turb.prm.delta = dx_;
+    const turbulence_type turb(prm_.turbulence, closure_context<Real>{dx_});
     evaluate_on_every_rank<turbulence_type::enabled>(
         link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
         [&] { mark(phase_.neighbours); },

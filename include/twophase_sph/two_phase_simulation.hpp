@@ -34,7 +34,8 @@ namespace twophase_sph {
 
 /// Run-time parameters of a two-phase simulation with physics P (defaults in brackets).
 /// The grain density `rho_s` and the water density `eos.rho_f0` are the single source of these
-/// constants: the simulation copies them into the drag and sediment-pressure parameters.
+/// constants: the simulation hands them, with |g| and dx of the scene, to the closures it builds
+/// in a two_phase_context (core/closure_arguments.hpp); it never writes into their parameters.
 template <int Dim, class Real, class Physics>
 struct two_phase_parameters {
   Real h_over_dx = Real(1.3);  ///< smoothing length over lattice spacing [1.3, GPUSPH]
@@ -43,10 +44,10 @@ struct two_phase_parameters {
   /// δ-SPH parameters (the term acts on the intrinsic water density ρ_f = α_fρ_f/(1 − α_s)).
   typename Physics::template density_diffusion<Dim, Real>::params diffusion{};
   typename Physics::template drag<Real>::params drag{};
-  /// Sediment flux parameters (the hindrance exponent is copied from the drag).
+  /// Sediment flux parameters (the flux reads the hindrance exponent from the drag it is built with).
   typename Physics::template sediment_flux<Dim, Real>::params sediment_flux{};
   typename Physics::template sediment_pressure<Real>::params sediment_pressure{};
-  /// Turbulence parameters (the filter width Δ is set to the scene's dx).
+  /// Turbulence parameters (the filter width Δ is the context's dx, the scene's).
   typename Physics::template turbulence<Dim, Real>::params turbulence{};
   Real rho_s = Real(2650);        ///< grain density (kg/m³) [natural sand]
   Real alpha_floor = Real(1e-6);  ///< α_s floor inside logarithms [SedFoam's alphaSmall]
@@ -186,7 +187,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   simulation(const host_set& state, const scenes::scene<Dim, Real>& s, const parameters& p, Real time, long step,
              Real last_dt)
       : prm_(synced(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
-        eos_(p.eos), dx_(s.dx), time_(time), step_(step), dt_(last_dt) {
+        eos_(p.eos), dx_(s.dx), context_(closure_context_of(s, p)), time_(time), step_(step), dt_(last_dt) {
     cells_.order_ties_by_id(prm_.order_ties_by_id);
     cells_.cells_per_support(prm_.cells_per_support);
     particles_.assign(state);
@@ -209,7 +210,7 @@ class simulation<Dim, Real, Physics, Space, true> {
     evaluate_rates();
     mark(phase_.dt);
     const Real dt = next_dt();
-    const drag_type drag{prm_.drag};
+    const drag_type drag(prm_.drag, context_);
     auto v = particles_.view();
     for_each_particle(integrators::two_phase_predict<view_type, Real, drag_type>{v, dt, drag, prm_.rho_s, prm_.held_axes});
     for_each_particle(boundaries::wall_density_floor<view_type, Real>{v, prm_.eos.rho_f0});
@@ -281,18 +282,17 @@ class simulation<Dim, Real, Physics, Space, true> {
  private:
   using view_type = typename set_type::view_type;
 
+  /// What the closures are told of the run: ρ_s, ρ_f0, |g| (without the body force) and dx.
+  static two_phase_context<Real> closure_context_of(const scenes::scene<Dim, Real>& s, const parameters& p) {
+    return two_phase_context<Real>{{s.dx}, p.rho_s, p.eos.rho_f0, std::sqrt(norm2<Dim, Real>(s.gravity))};
+  }
+
+  /// `p` once the scene, the parameters and the drag (its optional validate()) are checked.
   static parameters synced(const scenes::scene<Dim, Real>& s, const parameters& p, bool check_scene = true) {
     if (check_scene) s.validate();
     p.validate();
-    parameters q = p;
-    q.drag.rho_s = p.rho_s;
-    q.drag.rho_f = p.eos.rho_f0;
-    q.drag.g = std::sqrt(norm2<Dim, Real>(s.gravity));
-    q.sediment_flux.n = p.drag.n;
-    if constexpr (requires { q.sediment_pressure.rho_s; }) q.sediment_pressure.rho_s = p.rho_s;
-    if constexpr (requires { q.turbulence.delta; }) q.turbulence.delta = s.dx;
-    drag_type{q.drag}.validate();
-    return q;
+    if constexpr (requires(const drag_type& d) { d.validate(); }) drag_type(p.drag, closure_context_of(s, p)).validate();
+    return p;
   }
 
   template <class F>
@@ -322,7 +322,9 @@ class simulation<Dim, Real, Physics, Space, true> {
   /// particle (core/overlapped_evaluation.hpp: the same sums, overlapped with the halo exchange
   /// on a rank of a decomposed run).
   void evaluate_rates() {
-    const turbulence_type turb{prm_.turbulence};
+    const turbulence_type turb(prm_.turbulence, context_);
+    const drag_type drag(prm_.drag, context_);
+    const flux_type flux(prm_.sediment_flux, context_, drag);
     evaluate_on_every_rank<has_stress_pass>(
         link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
         [&] { mark(phase_.neighbours); },
@@ -335,7 +337,7 @@ class simulation<Dim, Real, Physics, Space, true> {
             for_each_selected(
                 Space::policy(), s,
                 operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type>{
-                    particles_.view(), cells_.view(particles_), kernel_, pressure_type{prm_.sediment_pressure}, turb,
+                    particles_.view(), cells_.view(particles_), kernel_, pressure_type(prm_.sediment_pressure, context_), turb,
                     prm_.rho_s});
         },
         [&](const particle_selection& s) {
@@ -343,7 +345,7 @@ class simulation<Dim, Real, Physics, Space, true> {
                             operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
                                                        flux_type, drag_type, turbulence_type, has_stress_pass>{
                                 particles_.view(), cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity},
-                                diffusion_type{prm_.diffusion}, flux_type{prm_.sediment_flux}, drag_type{prm_.drag},
+                                diffusion_type{prm_.diffusion}, flux, drag,
                                 turb, eos_, operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
         });
     check_launch("two_phase_rates");
@@ -385,6 +387,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   kernel_type kernel_;
   closures::mixture_tait<Real> eos_;
   Real dx_;
+  two_phase_context<Real> context_;  // handed to the closures this simulation builds
   Real time_ = Real(0);
   long step_ = 0;
   Real dt_ = Real(0);

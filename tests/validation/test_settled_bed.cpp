@@ -46,7 +46,7 @@ void settled_bed(double periods) {
   geo.water_height = H, geo.tank_height = 1.5 * H;
   auto scene = tps::scenes::water_column_in_tank<2, double>(geo);
   // the equilibrium profile α(z): march down from the surface with d(α p_s)/dz = −α Δρ g
-  const tps::closures::contact_pressure<double> contact{};
+  const tps::closures::contact_pressure<double> contact({}, tps::two_phase_context<double>{{dx}, rho_s, rho0, g});
   auto alpha_for = [&](double P) {  // α with α p_s(α) = P, by bisection on (α_*, α^*)
     double lo = contact.prm.alpha_low, hi = contact.prm.alpha_max - 1e-9;
     for (int it = 0; it < 200; ++it) {

@@ -8,21 +8,13 @@
 /// hands over the volume V_b = m_b/ρ_b it has already formed: no division per pair here.
 #pragma once
 
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/macros.hpp"
 #include "twophase_sph/core/vector.hpp"
 
 #include <cmath>
 
 namespace twophase_sph::closures {
-
-/// What a density-diffusion term sees of a fluid pair.
-template <int Dim, class Real>
-struct diffusion_pair {
-  vec<Dim, Real> r_ab;
-  Real grad_factor;  ///< (1/r) dW/dr (negative inside the support)
-  Real rho_a, rho_b;
-  Real vol_b;        ///< V_b = m_b/ρ_b
-};
 
 /// No density diffusion (costs nothing: the pass skips the call at compile time).
 template <int Dim, class Real>

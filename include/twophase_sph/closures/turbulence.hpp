@@ -5,11 +5,13 @@
 ///   |S| = √(2 S_ij S_ij), Δ = dx, C_s = 0.12, C_I = 0.0066 (Dalrymple & Rogers 2006),
 /// and its force on particle a:  Σ_b m_b (τ_a/ρ_a² + τ_b/ρ_b²)·∇_aW_ab.
 ///
-/// A turbulence policy T provides `params`, `name`, `static constexpr bool enabled`,
-/// `using extra_fields`, and (when enabled) `stress(const mat<Dim,Real>& grad_u)` returning τ/ρ
-/// as the packed symmetric components of fields::sps_stress.
+/// A turbulence closure T is built as `T(params, closure_context)` (the filter width Δ is the
+/// context's dx) and provides `name`, `static constexpr bool enabled`, `using extra_fields`, and
+/// (when enabled) `stress(const mat<Dim,Real>& grad_u, Real* out)` writing τ/ρ as the packed
+/// symmetric components of fields::sps_stress (core/closure_concepts.hpp, sps_turbulence_closure).
 #pragma once
 
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/fields.hpp"
 #include "twophase_sph/core/macros.hpp"
 #include "twophase_sph/core/vector.hpp"
@@ -42,6 +44,7 @@ struct no_turbulence {
   static constexpr bool enabled = false;
   using extra_fields = field_list<>;
   params prm;
+  no_turbulence(const params& p, const closure_context<Real>&) : prm(p) {}
 };
 
 /// Smagorinsky SPS (see the file comment).
@@ -50,12 +53,13 @@ struct smagorinsky_sps {
   struct params {
     Real c_s = Real(0.12);     ///< Smagorinsky constant (Dalrymple & Rogers 2006)
     Real c_i = Real(0.0066);   ///< isotropic (Yoshizawa) constant (Dalrymple & Rogers 2006)
-    Real delta = Real(0.01);   ///< filter width Δ: the particle spacing dx (set by the simulation)
   };
   static constexpr const char* name = "smagorinsky_sps";
   static constexpr bool enabled = true;
   using extra_fields = field_list<fields::sps_stress>;
   params prm;
+  Real delta;  ///< filter width Δ: the particle spacing dx of the context
+  smagorinsky_sps(const params& p, const closure_context<Real>& c) : prm(p), delta(c.dx) {}
 
   /// τ/ρ from the velocity gradient G_ij = ∂u_i/∂x_j, packed (see symmetric_index).
   TWOPHASE_SPH_FORCEINLINE void stress(const mat<Dim, Real>& G, Real* out) const {
@@ -68,7 +72,7 @@ struct smagorinsky_sps {
       }
     }
     const Real abs_s = std::sqrt(Real(2) * s2);
-    const Real d2 = prm.delta * prm.delta;
+    const Real d2 = delta * delta;
     const Real nu_t = prm.c_s * prm.c_s * d2 * abs_s;
     const Real iso = Real(2) / Real(3) * prm.c_i * d2 * abs_s * abs_s;
     for (int i = 0; i < Dim; ++i)

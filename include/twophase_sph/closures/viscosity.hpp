@@ -11,23 +11,12 @@
 /// the mean sound speed and h.
 #pragma once
 
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/fields.hpp"
 #include "twophase_sph/core/macros.hpp"
 #include "twophase_sph/core/vector.hpp"
 
 namespace twophase_sph::closures {
-
-/// What a pair evaluator sees of the pair (a, b).
-template <int Dim, class Real>
-struct pair_state {
-  vec<Dim, Real> r_ab;    ///< x_a − x_b
-  vec<Dim, Real> u_ab;    ///< u_a − u_b
-  vec<Dim, Real> grad_w;  ///< ∇_a W_ab
-  Real r2;                ///< |r_ab|²
-  Real rho_a, rho_b, m_b;
-  Real c_ab;              ///< mean sound speed
-  Real h;
-};
 
 /// Monaghan (1992) artificial viscosity: Π_ab = −α c̄ μ_ab / ρ̄ for approaching pairs,
 /// μ_ab = h u_ab·r_ab / (r² + 0.01 h²); contribution −m_b Π_ab ∇_aW_ab.

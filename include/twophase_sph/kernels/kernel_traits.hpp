@@ -13,27 +13,14 @@
 /// - `vec<Dim, Real> grad_w(const vec<Dim, Real>& r_ab, Real r) const`.
 #pragma once
 
+#include "twophase_sph/core/closure_concepts.hpp"
 #include "twophase_sph/core/macros.hpp"
 #include "twophase_sph/core/vector.hpp"
 
-#include <concepts>
-#include <type_traits>
-
 namespace twophase_sph::kernels {
 
-/// The concept every smoothing kernel satisfies (see the file comment).
-template <class K>
-concept smoothing_kernel = requires(const K k, typename K::real_type r, vec<K::dim, typename K::real_type> x) {
-  { K::dim } -> std::convertible_to<int>;
-  { K::support_factor } -> std::convertible_to<typename K::real_type>;
-  { K::name } -> std::convertible_to<const char*>;
-  { k.h() } -> std::same_as<typename K::real_type>;
-  { k.support_radius() } -> std::same_as<typename K::real_type>;
-  { k.w(r) } -> std::same_as<typename K::real_type>;
-  { k.dw_dr(r) } -> std::same_as<typename K::real_type>;
-  { k.grad_factor(r) } -> std::same_as<typename K::real_type>;
-  { k.grad_w(x, r) } -> std::same_as<vec<K::dim, typename K::real_type>>;
-} && std::is_trivially_copyable_v<K> && std::is_constructible_v<K, typename K::real_type>;
+/// The concept every smoothing kernel satisfies (see the file comment; core/closure_concepts.hpp).
+using twophase_sph::smoothing_kernel;
 
 /// A family of kernels: a class template K<int Dim, class Real>, wrapped as a type so that it can
 /// be passed around as an option value. `kernel_family<K>::type<Dim, Real>` is K<Dim, Real>.
@@ -43,16 +30,10 @@ struct kernel_family {
   using type = K<Dim, Real>;
 };
 
-/// Static checks with precise messages; call as `check_valid_kernel<K>()`.
+/// Static checks with precise messages, one per requirement; call as `check_valid_kernel<K>()`.
 template <class K>
 constexpr bool check_valid_kernel() {
-  static_assert(requires { K::dim; }, "twophase_sph: a kernel must declare `static constexpr int dim`");
-  static_assert(requires { typename K::real_type; }, "twophase_sph: a kernel must declare `using real_type`");
-  static_assert(std::is_trivially_copyable_v<K>, "twophase_sph: a kernel must be trivially copyable (captured by device functors)");
-  static_assert(smoothing_kernel<K>,
-                "twophase_sph: this type is not a smoothing kernel: it needs K(Real h), h(), support_radius(), "
-                "w(r), dw_dr(r), grad_factor(r), grad_w(r_ab, r), support_factor and name (kernel_traits.hpp)");
-  return true;
+  return check_kernel<K>();
 }
 
 /// The value of π in precision Real.

@@ -12,16 +12,25 @@
 /// | tps::turbulence<T> | closures::no_turbulence, smagorinsky_sps | no_turbulence |
 /// | tps::integrator<I> | integrators::predictor_corrector, symplectic | predictor_corrector |
 ///
+/// (viscosity_closure, density_diffusion_closure, density_filter_closure, sps_turbulence_closure,
+/// integrator_closure; the kernel is a smoothing_kernel.)
+///
 /// The equation of state is Tait's. A choice that is not made costs nothing: the passes test the
 /// policies with `if constexpr`, and the field list holds only what the integrator and passes use.
+///
+/// Besides the library's choices listed, any type of one's own that satisfies the family's concept
+/// (core/closure_concepts.hpp) may be given: each choice is checked here, when the options are
+/// resolved, with one message per missing member (docs/extending.md).
 #pragma once
 
 #include "twophase_sph/closures/density_diffusion.hpp"
 #include "twophase_sph/closures/tait.hpp"
 #include "twophase_sph/closures/turbulence.hpp"
 #include "twophase_sph/closures/viscosity.hpp"
+#include "twophase_sph/core/closure_concepts.hpp"
 #include "twophase_sph/core/fields.hpp"
 #include "twophase_sph/core/options.hpp"
+#include "twophase_sph/core/particle_view.hpp"
 #include "twophase_sph/core/policy_family.hpp"
 #include "twophase_sph/integrators/integrators.hpp"
 #include "twophase_sph/kernels/kernel_option.hpp"
@@ -60,11 +69,10 @@ struct density_diffusion : option<density_diffusion_key, policy_family<D>> {};
 /// Selects the turbulence model family T<Dim, Real> (closures/turbulence.hpp).
 template <template <int, class> class T>
 struct turbulence : option<turbulence_key, policy_family<T>> {};
-/// Selects the density filter: filters::none or filters::shepard.
+/// Selects the density filter: filters::none or filters::shepard (density_filter_closure).
 template <class F>
 struct density_filter : option<density_filter_key, F> {
-  static_assert(std::is_same_v<F, filters::none> || std::is_same_v<F, filters::shepard>,
-                "twophase_sph: tps::density_filter<F> takes filters::none or filters::shepard");
+  static_assert(check_density_filter<F>(), "twophase_sph: tps::density_filter<F> takes filters::none or filters::shepard");
 };
 
 /// The single-phase (water only) physics. See the file comment for the options.
@@ -90,9 +98,20 @@ struct single_phase {
                                              Options...>::template type<Dim, Real>;
   using density_filter = option_value_t<density_filter_key, filters::none, Options...>;
   using integrator = option_value_t<integrator_key, integrators::predictor_corrector, Options...>;
-  static_assert(std::is_same_v<integrator, integrators::predictor_corrector> ||
-                    std::is_same_v<integrator, integrators::symplectic>,
-                "twophase_sph: tps::integrator<I> takes integrators::predictor_corrector or integrators::symplectic");
+
+  // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
+  static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),
+                "twophase_sph: tps::viscosity<V> needs a viscosity closure family V<Dim, Real> (see above)");
+  static_assert(check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
+                    check_density_diffusion<density_diffusion<3, double>, 3, double>(),
+                "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
+  static_assert(check_sps_turbulence<turbulence<2, float>, 2, float>() &&
+                    check_sps_turbulence<turbulence<3, double>, 3, double>(),
+                "twophase_sph: tps::turbulence<T> needs a single-phase turbulence closure family T<Dim, Real> (see above)");
+  static_assert(check_density_filter<density_filter>(), "twophase_sph: tps::density_filter<F> needs a density filter");
+  static_assert(check_equation_of_state<closures::tait<float>, float>() &&
+                    check_equation_of_state<closures::tait<double>, double>(),
+                "twophase_sph: the water equation of state must satisfy equation_of_state");
 
   /// Every field a single-phase simulation stores (and nothing else).
   using field_types = merge_fields_t<
@@ -100,6 +119,11 @@ struct single_phase {
                  fields::id, fields::position_start, fields::velocity_start, fields::density_start,
                  fields::acceleration, fields::density_rate>,
       merge_fields_t<typename viscosity<2, float>::extra_fields, typename turbulence<2, float>::extra_fields>>;
+
+  static_assert(check_integrator<integrator, particle_view<2, float, field_types>>() &&
+                    check_integrator<integrator, particle_view<3, double, field_types>>(),
+                "twophase_sph: tps::integrator<I> needs an integrator (integrators::predictor_corrector, "
+                "integrators::symplectic or one's own, see above)");
 };
 
 }  // namespace twophase_sph

@@ -18,6 +18,13 @@
 /// the predictor–corrector with the drag integrated exactly (integrators/two_phase_predictor_corrector.hpp).
 /// A closure that is not chosen costs nothing: no field is allocated for it and no pass runs
 /// (the stress pass runs only with a sediment pressure or a turbulence model).
+///
+/// Besides the library's choices listed, any type of one's own that satisfies the family's concept
+/// (core/closure_concepts.hpp: drag_closure, sediment_flux_closure, sediment_pressure_closure,
+/// two_phase_turbulence_closure, viscosity_closure, density_diffusion_closure,
+/// density_filter_closure) may be given, from one's own file: each choice is checked here, when
+/// the options are resolved, with one message per missing member (docs/extending.md). The
+/// simulation builds the closures with a two_phase_context (core/closure_arguments.hpp).
 #pragma once
 
 #include "twophase_sph/closures/sediment/damped_smagorinsky.hpp"
@@ -26,6 +33,7 @@
 #include "twophase_sph/closures/sediment/no_sediment_pressure.hpp"
 #include "twophase_sph/closures/sediment/sediment_flux.hpp"
 #include "twophase_sph/closures/sediment/sediment_pressure.hpp"
+#include "twophase_sph/core/closure_concepts.hpp"
 #include "twophase_sph/physics/single_phase.hpp"
 
 #include <type_traits>
@@ -86,10 +94,28 @@ struct two_phase {
                                              Options...>::template type<Dim, Real>;
   using density_filter = option_value_t<density_filter_key, filters::shepard, Options...>;
 
-  static_assert(std::is_same_v<turbulence<2, float>, closures::no_turbulence<2, float>> ||
-                    std::is_same_v<turbulence<2, float>, closures::damped_smagorinsky<2, float>>,
-                "twophase_sph: two_phase takes tps::turbulence<closures::no_turbulence> or "
-                "tps::turbulence<closures::damped_smagorinsky>");
+  // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
+  static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),
+                "twophase_sph: tps::viscosity<V> needs a viscosity closure family V<Dim, Real> (see above)");
+  static_assert(check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
+                    check_density_diffusion<density_diffusion<3, double>, 3, double>(),
+                "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
+  static_assert(check_drag<drag<float>, float>() && check_drag<drag<double>, double>(),
+                "twophase_sph: tps::drag<D> needs a drag closure family D<Real> (see above)");
+  static_assert(check_sediment_flux<sediment_flux<2, float>, float, drag<float>>() &&
+                    check_sediment_flux<sediment_flux<3, double>, double, drag<double>>(),
+                "twophase_sph: tps::sediment_flux<F> needs a sediment-flux closure family F<Dim, Real> (see above)");
+  static_assert(check_sediment_pressure<sediment_pressure<float>, float>() &&
+                    check_sediment_pressure<sediment_pressure<double>, double>(),
+                "twophase_sph: tps::sediment_pressure<P> needs a sediment-pressure closure family P<Real> (see above)");
+  static_assert(check_two_phase_turbulence<turbulence<2, float>, 2, float>() &&
+                    check_two_phase_turbulence<turbulence<3, double>, 3, double>(),
+                "twophase_sph: two_phase's tps::turbulence<T> needs a two-phase turbulence closure family T<Dim, Real> "
+                "(closures::no_turbulence, closures::damped_smagorinsky or one's own, see above)");
+  static_assert(check_density_filter<density_filter>(), "twophase_sph: tps::density_filter<F> needs a density filter");
+  static_assert(check_mixture_equation_of_state<closures::mixture_tait<float>, float>() &&
+                    check_mixture_equation_of_state<closures::mixture_tait<double>, double>(),
+                "twophase_sph: the mixture equation of state must satisfy mixture_equation_of_state");
 
   /// True when the stress pass (velocity gradients, p_s, ν_s, ν_t) must run.
   static constexpr bool has_stress_pass = sediment_pressure<float>::enabled || turbulence<2, float>::enabled;

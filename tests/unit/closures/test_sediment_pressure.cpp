@@ -8,8 +8,13 @@
 
 namespace c = twophase_sph::closures;
 
+namespace {
+/// The context a two-phase simulation of natural sand in water hands to its closures.
+const c::two_phase_context<double> kSand{{0.01}, 2650, 1000, 9.81};
+}  // namespace
+
 TEST_CASE("contact pressure: zero below onset, continuous, increasing", "[closures][sediment_pressure]") {
-  const c::contact_pressure<double> p{};
+  const c::contact_pressure<double> p({}, kSand);
   for (double a = 0; a <= p.prm.alpha_low; a += 0.01) CHECK(p.pressure(a, 1.0) == 0.0);
   // continuity: over each step Δα the increase is bounded by Δα times the law's slope at the
   // step's upper end (p_s is convex and increasing, so the slope there is the largest on the
@@ -32,7 +37,7 @@ TEST_CASE("contact pressure: zero below onset, continuous, increasing", "[closur
 }
 
 TEST_CASE("collision term and friction viscosity", "[closures][sediment_pressure]") {
-  const c::contact_and_collision_pressure<double> p{};
+  const c::contact_and_collision_pressure<double> p({}, kSand);
   CHECK(p.pressure(0.3, 0.0) == 0.0);
   CHECK(p.pressure(0.3, 10.0) > p.pressure(0.3, 1.0));
   CHECK(p.pressure(0.55, 1.0) > p.contact(0.55));

@@ -43,8 +43,7 @@ TEST_CASE("SPS stress of a uniform shear", "[operators][sps]") {
   const tps::kernels::wendland_c2<2, double> kernel(1.3 * dx);
   tps::neighbours::cell_list<2, double> cells;
   cells.build(dev, box, kernel.support_radius());
-  tps::closures::smagorinsky_sps<2, double> sps;
-  sps.prm.delta = dx;
+  tps::closures::smagorinsky_sps<2, double> sps({}, tps::closure_context<double>{dx});
   auto v = dev.view();
   thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n * n),
                    tps::operators::sps_stress_pass<2, double, decltype(v), decltype(kernel), decltype(sps)>{

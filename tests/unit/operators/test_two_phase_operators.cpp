@@ -203,9 +203,8 @@ TEST_CASE("mixture Shepard filter: sediment volume kept, rest state unchanged, w
 TEST_CASE("exact drag update: a uniform suspension reaches the hindered terminal slip", "[integrators][two_phase]") {
   using fields = tps::two_phase<>::field_types;
   using drag_t = tps::closures::hindered_settling_drag<double>;
-  drag_t drag{};
-  drag.prm.omega_s = 0.02;
-  const double alpha = 0.3, rho0 = 1000, rho_s = drag.prm.rho_s, g = 9.81;
+  const double alpha = 0.3, rho0 = 1000, rho_s = 2650, g = 9.81;
+  const drag_t drag({.omega_s = 0.02}, tps::two_phase_context<double>{{0.01}, rho_s, rho0, g});
   const double q = (1 - alpha) * rho0, rho_m = q + alpha * rho_s;
   tps::particle_set<2, double, fields, tps::memory::host> h(1);
   h.component<f::density>()[0] = q;

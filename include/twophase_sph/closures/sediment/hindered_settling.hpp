@@ -13,8 +13,13 @@
 /// Neutrally buoyant grains (ρ_s = ρ_f) still feel drag, but ω_s = 0 there: set `gamma0`
 /// directly (e.g. `stokes_drag_coefficient(d, μ)` = 18 μ/d², the Stokes drag per unit grain
 /// volume); γ(α_s) = γ0 (1 − α_s)^(2−n) whichever way γ0 is given.
+///
+/// The grain and water densities and gravity come from the simulation's context (the drag is
+/// built as `hindered_settling_drag(params, two_phase_context)`); the parameters hold only the
+/// choices of the drag law. This is a drag closure (core/closure_concepts.hpp, drag_closure).
 #pragma once
 
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/macros.hpp"
 
 #include <cmath>
@@ -26,9 +31,6 @@ namespace twophase_sph::closures {
 template <class Real>
 struct hindered_settling_drag {
   struct params {
-    Real rho_s = Real(2650);   ///< grain density (kg/m³), natural sand
-    Real rho_f = Real(1000);   ///< water (kg/m³)
-    Real g = Real(9.81);       ///< gravity (m/s²)
     Real omega_s = Real(0.02); ///< single-grain settling velocity (m/s); see settling_velocity_*
     Real n = Real(2.65);       ///< hindrance exponent (Wen & Yu 1966; the talk's 1.65 = n − 1)
     Real alpha_cap = Real(0.635);  ///< α_s used at most in (1 − α_s)^(2−n) (random close packing)
@@ -37,11 +39,20 @@ struct hindered_settling_drag {
   };
   static constexpr const char* name = "hindered_settling";
   params prm;
+  Real rho_s;  ///< grain density (kg/m³), from the context
+  Real rho_f;  ///< water reference density (kg/m³), from the context
+  Real g;      ///< |gravity| (m/s²), from the context
+
+  hindered_settling_drag(const params& p, const two_phase_context<Real>& c)
+      : prm(p), rho_s(c.rho_s), rho_f(c.rho_f0), g(c.gravity) {}
 
   /// The dilute drag coefficient γ(0) (kg/(m³ s)).
   TWOPHASE_SPH_FORCEINLINE Real gamma_dilute() const {
-    return prm.gamma0 > Real(0) ? prm.gamma0 : (prm.rho_s - prm.rho_f) * prm.g / prm.omega_s;
+    return prm.gamma0 > Real(0) ? prm.gamma0 : (rho_s - rho_f) * g / prm.omega_s;
   }
+  /// The exponent n of the hindered slip w(α_s) = ω_s (1 − α_s)^(n−1) this drag produces (read
+  /// by the sediment flux for the speed of concentration waves).
+  TWOPHASE_SPH_FORCEINLINE Real hindrance_exponent() const { return prm.n; }
   /// γ(α_s) in kg/(m³ s).
   TWOPHASE_SPH_FORCEINLINE Real gamma(Real alpha_s) const {
     const Real a = alpha_s < Real(0) ? Real(0) : (alpha_s > prm.alpha_cap ? prm.alpha_cap : alpha_s);
@@ -50,13 +61,13 @@ struct hindered_settling_drag {
   /// Throws std::invalid_argument naming the parameter out of range.
   void validate() const {
     auto bad = [](const char* w) { throw std::invalid_argument(std::string("twophase_sph: drag parameter ") + w); };
-    if (!(prm.rho_s > Real(0) && prm.rho_f > Real(0))) bad("rho_s and rho_f must be positive");
+    if (!(rho_s > Real(0) && rho_f > Real(0))) bad("rho_s and rho_f must be positive");
     if (!(prm.n >= Real(1) && prm.n <= Real(6))) bad("n (hindrance exponent) must be in [1, 6]");
     if (!(prm.alpha_cap > Real(0) && prm.alpha_cap < Real(1))) bad("alpha_cap must be in (0, 1)");
     if (!(prm.gamma0 >= Real(0))) bad("gamma0 must be >= 0 (0: from omega_s)");
     if (prm.gamma0 == Real(0) && !(prm.omega_s > Real(0)))
       bad("omega_s must be positive (or give gamma0, e.g. for neutrally buoyant grains)");
-    if (prm.gamma0 == Real(0) && !(prm.rho_s > prm.rho_f))
+    if (prm.gamma0 == Real(0) && !(rho_s > rho_f))
       bad("needs rho_s > rho_f to derive gamma from omega_s; for neutrally buoyant grains set gamma0");
   }
   /// Terminal slip speed |u_f − u_s| of a uniform suspension: ω_s (1 − α_s)^(n−1).

@@ -14,6 +14,7 @@ struct no_sediment_pressure {
   static constexpr bool enabled = false;
   static constexpr bool needs_strain_rate = false;
   params prm;
+  no_sediment_pressure(const params& p, const two_phase_context<Real>&) : prm(p) {}
   TWOPHASE_SPH_FORCEINLINE Real pressure(Real, Real) const { return Real(0); }
   TWOPHASE_SPH_FORCEINLINE Real viscosity(Real, Real) const { return Real(0); }
 };

@@ -14,32 +14,25 @@
 ///   in a dense suspension concentration waves run against the slip, so upwinding along the
 ///   slip is downwinding them. Measured: with slip upwinding the Pham Van Bang column
 ///   (α_s 0.5, n = 5.15) blows up at t ≈ 0.14 s (model time), with this flux it runs stably;
-///   |1 − (n−1)α/(1−α)| is |λ|/|w| for that law (n from the drag, set by the simulation).
-/// A flux policy provides `params`, `name` and `pair(const sediment_flux_pair&)`.
+///   |1 − (n−1)α/(1−α)| is |λ|/|w| for that law (n from the drag's `hindrance_exponent()`).
+/// A flux closure is built as `F(params, two_phase_context, drag)` and provides `name` and
+/// `pair(const sediment_flux_pair&)` (core/closure_concepts.hpp, sediment_flux_closure).
 #pragma once
 
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/macros.hpp"
 
 #include <cmath>
 
 namespace twophase_sph::closures {
 
-/// What a flux policy sees of the pair (a, b).
-template <class Real>
-struct sediment_flux_pair {
-  Real alpha_a, alpha_b;  ///< sediment fractions
-  Real wa_g, wb_g;        ///< w_a·∇_aW_ab, w_b·∇_aW_ab
-  Real wa2, wb2;          ///< |w_a|², |w_b|²
-  Real grad_norm;         ///< |∇_aW_ab|
-};
-
 template <int Dim, class Real>
 struct slip_upwind_flux {
-  struct params {
-    Real n = Real(2.65);  ///< unused (set by the simulation from the drag)
-  };
+  struct params {};
   static constexpr const char* name = "slip_upwind";
   params prm;
+  template <class Drag>
+  slip_upwind_flux(const params& p, const two_phase_context<Real>&, const Drag&) : prm(p) {}
   TWOPHASE_SPH_FORCEINLINE Real pair(const sediment_flux_pair<Real>& s) const {
     return Real(2) * (s.alpha_a * (s.wa_g > Real(0) ? s.wa_g : Real(0)) + s.alpha_b * (s.wb_g < Real(0) ? s.wb_g : Real(0)));
   }
@@ -47,19 +40,21 @@ struct slip_upwind_flux {
 
 template <int Dim, class Real>
 struct rusanov_flux {
-  struct params {
-    Real n = Real(2.65);  ///< hindrance exponent of the drag (set by the simulation)
-  };
+  struct params {};
   static constexpr const char* name = "rusanov";
   params prm;
+  Real n;  ///< hindrance exponent of the drag (its hindrance_exponent())
+  template <class Drag>
+  rusanov_flux(const params& p, const two_phase_context<Real>&, const Drag& drag)
+      : prm(p), n(drag.hindrance_exponent()) {}
   TWOPHASE_SPH_FORCEINLINE Real pair(const sediment_flux_pair<Real>& s) const {
     // c_λ = max(1, |1 − (n − 1) α/(1 − α)|) at α = max(α_a, α_b); for n ≥ 1 and 0 ≤ α < 1 the
     // bracket is at most 1 and falls with α, so c_λ exceeds 1 only where (n − 1) α/(1 − α) > 2,
     // i.e. (n + 1) α > 2: only there does a pair pay a division (c_λ is continuous there)
     const Real am = s.alpha_a > s.alpha_b ? s.alpha_a : s.alpha_b;
     Real c = Real(1);
-    if (prm.n < Real(1) || (prm.n + Real(1)) * am > Real(2)) {
-      const Real ratio = Real(1) - (prm.n - Real(1)) * am / (Real(1) - am);
+    if (n < Real(1) || (n + Real(1)) * am > Real(2)) {
+      const Real ratio = Real(1) - (n - Real(1)) * am / (Real(1) - am);
       c = ratio > Real(1) ? ratio : (ratio < Real(-1) ? -ratio : Real(1));
     }
     const Real s_ab = c * std::sqrt(s.wa2 > s.wb2 ? s.wa2 : s.wb2);

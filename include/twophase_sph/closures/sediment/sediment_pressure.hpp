@@ -15,10 +15,13 @@
 /// placeholders to be replaced when the source is available (SedFoam's inactive B_φ = 1,
 /// α_max = 0.6).
 ///
-/// A sediment-pressure policy provides `params`, `name`, `enabled`, `needs_strain_rate`,
-/// `pressure(α_s, |S_s|)` (Pa) and `viscosity(p_s, |S_s|)` (ν_s, m²/s).
+/// A sediment-pressure closure is built as `P(params, two_phase_context)` (the grain density ρ_s
+/// comes from the context) and provides `name`, `enabled`, `needs_strain_rate`,
+/// `pressure(α_s, |S_s|)` (Pa) and `viscosity(p_s, |S_s|)` (ν_s, m²/s)
+/// (core/closure_concepts.hpp, sediment_pressure_closure).
 #pragma once
 
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/macros.hpp"
 
 #include <cmath>
@@ -37,7 +40,6 @@ struct sediment_pressure_params {
   Real a = Real(0.1);            ///< placeholder
   Real alpha_s0 = Real(0.6);     ///< placeholder
   Real collision_floor = Real(1e-3);
-  Real rho_s = Real(2650);
   Real mu_f = Real(1e-3);        ///< water dynamic viscosity (Pa s)
   Real grain_diameter = Real(2e-4);
   Real eta = Real(0.5);          ///< sin 30°
@@ -53,6 +55,8 @@ struct contact_pressure {
   static constexpr bool enabled = true;
   static constexpr bool needs_strain_rate = false;
   params prm;
+  Real rho_s;  ///< grain density (kg/m³), from the context
+  contact_pressure(const params& p, const two_phase_context<Real>& c) : prm(p), rho_s(c.rho_s) {}
   TWOPHASE_SPH_FORCEINLINE Real contact(Real alpha_s) const {
     if (alpha_s <= prm.alpha_low) return Real(0);
     Real den = prm.alpha_max - alpha_s;
@@ -63,7 +67,7 @@ struct contact_pressure {
   /// ν_s = η p_s / (ρ_s max(|S_s|, floor)), capped at nu_max.
   TWOPHASE_SPH_FORCEINLINE Real viscosity(Real p_s, Real strain) const {
     const Real s = strain > prm.strain_floor ? strain : prm.strain_floor;
-    const Real nu = prm.eta * p_s / (prm.rho_s * s);
+    const Real nu = prm.eta * p_s / (rho_s * s);
     return nu < prm.nu_max ? nu : prm.nu_max;
   }
 };
@@ -71,6 +75,7 @@ struct contact_pressure {
 /// Enduring contact plus the collisional/frictional term.
 template <class Real>
 struct contact_and_collision_pressure : contact_pressure<Real> {
+  using contact_pressure<Real>::contact_pressure;
   static constexpr const char* name = "contact_and_collision";
   static constexpr bool needs_strain_rate = true;
   TWOPHASE_SPH_FORCEINLINE Real collision(Real alpha_s, Real strain) const {
@@ -78,7 +83,7 @@ struct contact_and_collision_pressure : contact_pressure<Real> {
     Real den = p.alpha_s0 - alpha_s;
     if (den < p.collision_floor) den = p.collision_floor;
     return p.b * p.b * alpha_s * alpha_s / (den * den) *
-           (p.mu_f + p.a * p.rho_s * p.grain_diameter * p.grain_diameter * strain) * strain;
+           (p.mu_f + p.a * this->rho_s * p.grain_diameter * p.grain_diameter * strain) * strain;
   }
   TWOPHASE_SPH_FORCEINLINE Real pressure(Real alpha_s, Real strain) const {
     return this->contact(alpha_s) + collision(alpha_s, strain);
