@@ -62,20 +62,22 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                        PASS_REGULAR_EXPRESSION "error: --physics must be a list of single_phase, two_phase, two_phase_full, got 'three_phase'")
 endif()
 
-# The same 3D benchmark with batched neighbour visits (8 per thread), for A/B on a GPU.
+# The same 3D benchmark with batched neighbour visits (8 per thread: tps::neighbour_visits<8>, chosen
+# in the benchmark's source from DAM_BREAK_3D_NEIGHBOUR_BATCH), for A/B on a GPU.
 add_executable(dam_break_3d_benchmark_batched)
 twophase_sph_target_sources(dam_break_3d_benchmark_batched dam_break_3d/dam_break_3d_benchmark.cpp)
-target_compile_definitions(dam_break_3d_benchmark_batched PRIVATE TWOPHASE_SPH_NEIGHBOUR_BATCH=8)
+target_compile_definitions(dam_break_3d_benchmark_batched PRIVATE DAM_BREAK_3D_NEIGHBOUR_BATCH=8)
 target_link_libraries(dam_break_3d_benchmark_batched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
                       twophase_sph_warnings)
 
 # The same 3D benchmark with the passes launched by the library's own kernel under
-# __launch_bounds__(256, B) (TWOPHASE_SPH_PASS_MIN_BLOCKS, core/particle_selection.hpp): B = 3 and
-# 4 resident blocks per SM, i.e. at most 80 and 64 registers per thread, for A/B on a GPU.
+# __launch_bounds__(256, B) (tps::pass_launch<B>, core/particle_selection.hpp, chosen in the benchmark's
+# source from DAM_BREAK_3D_PASS_MIN_BLOCKS): B = 3 and 4 resident blocks per SM, i.e. at most 80 and 64
+# registers per thread, for A/B on a GPU.
 foreach(_blocks 3 4)
   add_executable(dam_break_3d_benchmark_lb${_blocks})
   twophase_sph_target_sources(dam_break_3d_benchmark_lb${_blocks} dam_break_3d/dam_break_3d_benchmark.cpp)
-  target_compile_definitions(dam_break_3d_benchmark_lb${_blocks} PRIVATE TWOPHASE_SPH_PASS_MIN_BLOCKS=${_blocks})
+  target_compile_definitions(dam_break_3d_benchmark_lb${_blocks} PRIVATE DAM_BREAK_3D_PASS_MIN_BLOCKS=${_blocks})
   target_link_libraries(dam_break_3d_benchmark_lb${_blocks} PRIVATE twophase_sph::twophase_sph twophase_sph::backend
                         twophase_sph_warnings)
 endforeach()

@@ -7,7 +7,7 @@
 # that two calls can share the work when one call's 10 minutes do not hold it all; the variable
 # PROFILE_PHYSICS narrows the throughput part to some physics (see below).
 # Writes into OUT_DIR: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows, column
-# physics suffixed _batched for the TWOPHASE_SPH_NEIGHBOUR_BATCH=8 build), ncu_rates.csv (one
+# physics suffixed _batched for the DAM_BREAK_3D_NEIGHBOUR_BATCH=8 build, tps::neighbour_visits<8>), ncu_rates.csv (one
 # rates launch of base and two_phase_full, and of base with 2 cells per support: speed of light, occupancy, launch statistics, warp states) and
 # roofline.md (benchmarks/roofline/roofline.py on the two CSVs, when python3 is there), and
 # accuracy_gpu.csv (accuracy_benchmark, float, when staged and time is left), scaling_gpu.csv

@@ -29,21 +29,35 @@
 namespace tps = twophase_sph;
 using Real = float;
 namespace c = tps::closures;
+
+// The A/B builds of benchmarks/CMakeLists.txt set these definitions (read by this file only) to
+// choose the neighbour batch and the CUDA launch bounds of every physics below; the defaults are
+// the library's (tps::neighbour_visits<0>, tps::pass_launch<0>: thrust's launch).
+#ifndef DAM_BREAK_3D_NEIGHBOUR_BATCH
+#define DAM_BREAK_3D_NEIGHBOUR_BATCH 0
+#endif
+#ifndef DAM_BREAK_3D_PASS_MIN_BLOCKS
+#define DAM_BREAK_3D_PASS_MIN_BLOCKS 0
+#endif
+template <template <class...> class Physics, class... Options>
+using tuned = Physics<Options..., tps::neighbour_visits<DAM_BREAK_3D_NEIGHBOUR_BATCH>,
+                      tps::pass_launch<DAM_BREAK_3D_PASS_MIN_BLOCKS>>;
+
 // Physics variants (one instantiation each, chosen once at the top by --physics): the same scene
 // with one policy switched, to show what each costs (time per step, bytes per particle).
-using physics_base = tps::single_phase<>;
-using physics_sps = tps::single_phase<tps::turbulence<c::smagorinsky_sps>>;
-using physics_laminar = tps::single_phase<tps::viscosity<c::laminar_morris>>;
-using physics_no_diffusion = tps::single_phase<tps::density_diffusion<c::no_density_diffusion>>;
-using physics_shepard = tps::single_phase<tps::density_filter<tps::filters::shepard>>;
+using physics_base = tuned<tps::single_phase>;
+using physics_sps = tuned<tps::single_phase, tps::turbulence<c::smagorinsky_sps>>;
+using physics_laminar = tuned<tps::single_phase, tps::viscosity<c::laminar_morris>>;
+using physics_no_diffusion = tuned<tps::single_phase, tps::density_diffusion<c::no_density_diffusion>>;
+using physics_shepard = tuned<tps::single_phase, tps::density_filter<tps::filters::shepard>>;
 // Two-phase variants: the same scene carrying sediment (--sediment α_s in the water, default 0:
 // a water-only scene run by the two-phase model), each closure switched on or off at compile time.
-using physics_two_phase = tps::two_phase<>;  // hindered drag, mixture Shepard every 10 steps
-using physics_two_phase_no_filter = tps::two_phase<tps::density_filter<tps::filters::none>>;
-using physics_two_phase_contact = tps::two_phase<tps::sediment_pressure<c::contact_pressure>>;
-using physics_two_phase_sps = tps::two_phase<tps::turbulence<c::damped_smagorinsky>>;
-using physics_two_phase_full = tps::two_phase<tps::sediment_pressure<c::contact_and_collision_pressure>,
-                                              tps::turbulence<c::damped_smagorinsky>>;
+using physics_two_phase = tuned<tps::two_phase>;  // hindered drag, mixture Shepard every 10 steps
+using physics_two_phase_no_filter = tuned<tps::two_phase, tps::density_filter<tps::filters::none>>;
+using physics_two_phase_contact = tuned<tps::two_phase, tps::sediment_pressure<c::contact_pressure>>;
+using physics_two_phase_sps = tuned<tps::two_phase, tps::turbulence<c::damped_smagorinsky>>;
+using physics_two_phase_full = tuned<tps::two_phase, tps::sediment_pressure<c::contact_and_collision_pressure>,
+                                     tps::turbulence<c::damped_smagorinsky>>;
 
 namespace {
 std::vector<double> parse(const std::string& s) {

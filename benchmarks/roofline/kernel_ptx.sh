@@ -4,7 +4,7 @@
 # build with Ninja):
 #   benchmarks/roofline/kernel_ptx.sh BUILD_DIR TARGET [SOURCE_SUBSTRING] > table.md
 #   e.g. benchmarks/roofline/kernel_ptx.sh build/gpu-prebuilt dam_break_3d_benchmark
-# KERNEL_PTX_FLAGS adds compiler flags (e.g. -use_fast_math, -DTWOPHASE_SPH_PASS_MIN_BLOCKS=3).
+# KERNEL_PTX_FLAGS adds compiler flags (e.g. -use_fast_math, -DDAM_BREAK_3D_PASS_MIN_BLOCKS=3 for dam_break_3d_benchmark).
 # Per kernel: all PTX instructions; IEEE single-precision divisions (div.rn.f32: on sm_90 each
 # becomes a reciprocal on the transcendental unit, Newton steps, a check and an out-of-line slow
 # path, about ten instructions); square roots (IEEE sqrt.rn is a similar sequence); log and exp

@@ -6,7 +6,7 @@
 # It recompiles TARGET's object (SOURCE_SUBSTRING picks it: default the target's name) with
 # --resource-usage into /tmp and prints one line per pass kernel (operator, whether it runs on a
 # selection of the particles, the closures in its type, registers, stack, spill stores and loads).
-# KERNEL_RESOURCES_FLAGS adds compiler flags (e.g. -DTWOPHASE_SPH_PASS_MIN_BLOCKS=4 for a variant).
+# KERNEL_RESOURCES_FLAGS adds compiler flags (e.g. -DDAM_BREAK_3D_PASS_MIN_BLOCKS=4 for a variant of dam_break_3d_benchmark).
 # Spills inside the neighbour loop become local-memory traffic per pair: read this next to the
 # Nsight Compute profile (scripts/gpu_profile.sh).
 set -eu  # no pipefail: head and grep -m1 end their pipes early on purpose

@@ -246,6 +246,8 @@ class simulation {
 
  private:
   using view_type = typename set_type::view_type;
+  using cells_view_type = neighbours::cell_list_view<Dim, Real, typename Physics::neighbour_visits>;
+  using launch_type = typename Physics::pass_launch;  // launch_bounds of the per-particle passes
 
   static const parameters& validated(const scenes::scene<Dim, Real>& s, const parameters& p) {
     s.validate();
@@ -255,7 +257,7 @@ class simulation {
 
   template <class F>
   void for_each_particle(const F& f) {
-    for_each_selected(Space::policy(), particle_selection::range(0, particles_.size()), f);
+    for_each_selected<launch_type>(Space::policy(), particle_selection::range(0, particles_.size()), f);
   }
 
   void prepare() {
@@ -288,18 +290,19 @@ class simulation {
         link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
         [&] { mark(phase_.neighbours); },
         [&](const particle_selection& s) {
-          for_each_selected(Space::policy(), s, operators::update_pressure<view_type, Real>{particles_.view(), eos_});
+          for_each_selected<launch_type>(Space::policy(), s, operators::update_pressure<view_type, Real>{particles_.view(), eos_});
         },
         [&]([[maybe_unused]] const particle_selection& s) {
           if constexpr (turbulence_type::enabled)
-            for_each_selected(Space::policy(), s,
-                              operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type>{
+            for_each_selected<launch_type>(Space::policy(), s,
+                              operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type, cells_view_type>{
                                   particles_.view(), cells_.view(particles_), kernel_, turb});
         },
         [&](const particle_selection& s) {
-          for_each_selected(
+          for_each_selected<launch_type>(
               Space::policy(), s,
-              operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type>{
+              operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type,
+                                      cells_view_type>{
                   particles_.view(), cells_.view(particles_), kernel_, visc, diff, turb, eos_, gravity_});
         });
     check_launch("wcsph_rates");
@@ -326,7 +329,7 @@ class simulation {
     rebuild();
     auto v = particles_.view();
     Real* out = thrust::raw_pointer_cast(particles_.template component<fields::density_rate>().data());
-    for_each_particle(operators::shepard_density<Dim, Real, view_type, kernel_type>{v, cells_.view(particles_), kernel_, out});
+    for_each_particle(operators::shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells_.view(particles_), kernel_, out});
     for_each_particle(detail::copy_density<view_type, Real>{v, out});
     check_launch("shepard filter");
   }
@@ -347,7 +350,7 @@ class simulation {
   link_type* link_ = nullptr;  // set when this simulation is one rank of a decomposed run
   overlap_buffers<typename set_type::template vector_type<std::uint32_t>> overlap_;  // only with a link
   mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
-  neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
+  neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space, typename Physics::neighbour_visits> cells_;
 };
 
 }  // namespace twophase_sph

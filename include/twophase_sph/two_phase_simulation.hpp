@@ -281,6 +281,8 @@ class simulation<Dim, Real, Physics, Space, true> {
 
  private:
   using view_type = typename set_type::view_type;
+  using cells_view_type = neighbours::cell_list_view<Dim, Real, typename Physics::neighbour_visits>;
+  using launch_type = typename Physics::pass_launch;  // launch_bounds of the per-particle passes
 
   /// What the closures are told of the run: ρ_s, ρ_f0, |g| (without the body force) and dx.
   static two_phase_context<Real> closure_context_of(const scenes::scene<Dim, Real>& s, const parameters& p) {
@@ -297,7 +299,7 @@ class simulation<Dim, Real, Physics, Space, true> {
 
   template <class F>
   void for_each_particle(const F& f) {
-    for_each_selected(Space::policy(), particle_selection::range(0, particles_.size()), f);
+    for_each_selected<launch_type>(Space::policy(), particle_selection::range(0, particles_.size()), f);
   }
 
   void prepare() {
@@ -329,21 +331,22 @@ class simulation<Dim, Real, Physics, Space, true> {
         link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
         [&] { mark(phase_.neighbours); },
         [&](const particle_selection& s) {
-          for_each_selected(Space::policy(), s,
+          for_each_selected<launch_type>(Space::policy(), s,
                             operators::update_mixture_pressure<view_type, Real>{particles_.view(), eos_});
         },
         [&]([[maybe_unused]] const particle_selection& s) {
           if constexpr (has_stress_pass)
-            for_each_selected(
+            for_each_selected<launch_type>(
                 Space::policy(), s,
-                operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type>{
+                operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type,
+                                                 cells_view_type>{
                     particles_.view(), cells_.view(particles_), kernel_, pressure_type(prm_.sediment_pressure, context_), turb,
                     prm_.rho_s});
         },
         [&](const particle_selection& s) {
-          for_each_selected(Space::policy(), s,
+          for_each_selected<launch_type>(Space::policy(), s,
                             operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
-                                                       flux_type, drag_type, turbulence_type, has_stress_pass>{
+                                                       flux_type, drag_type, turbulence_type, has_stress_pass, cells_view_type>{
                                 particles_.view(), cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity},
                                 diffusion_type{prm_.diffusion}, flux, drag,
                                 turb, eos_, operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
@@ -376,7 +379,7 @@ class simulation<Dim, Real, Physics, Space, true> {
     rebuild();
     auto v = particles_.view();
     Real* scratch = thrust::raw_pointer_cast(particles_.template component<fields::density_rate>().data());
-    for_each_particle(operators::mixture_shepard_density<Dim, Real, view_type, kernel_type>{v, cells_.view(particles_), kernel_, scratch});
+    for_each_particle(operators::mixture_shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells_.view(particles_), kernel_, scratch});
     for_each_particle(operators::apply_mixture_shepard<view_type, Real>{v, scratch});
     check_launch("mixture shepard filter");
   }
@@ -398,7 +401,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   link_type* link_ = nullptr;  // set when this simulation is one rank of a decomposed run
   overlap_buffers<typename set_type::template vector_type<std::uint32_t>> overlap_;  // only with a link
   mutable memory::scratch_pool<Space> scratch_;  // thrust temporaries of the reductions
-  neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space> cells_;
+  neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space, typename Physics::neighbour_visits> cells_;
 };
 
 }  // namespace twophase_sph

@@ -5,6 +5,7 @@
 
 #include "twophase_sph/core/execution.hpp"
 #include "twophase_sph/core/macros.hpp"
+#include "twophase_sph/core/options.hpp"
 
 #include <thrust/for_each.h>
 #include <thrust/iterator/counting_iterator.h>
@@ -12,21 +13,30 @@
 #include <cstdint>
 #include <type_traits>
 
-/// Minimum resident blocks per SM asked of the CUDA compiler for every per-particle pass (the
-/// second argument of __launch_bounds__, with blocks of TWOPHASE_SPH_PASS_BLOCK threads): ptxas
-/// then holds each pass under 65536 / (block × blocks) registers, spilling if it must. 0 (the
-/// default): the passes run through thrust::for_each, whose kernel bounds only the block size.
-/// A knob for measuring occupancy against spills on a GPU (benchmarks/NOTES.md); no effect on
-/// host backends.
-#ifndef TWOPHASE_SPH_PASS_MIN_BLOCKS
-#define TWOPHASE_SPH_PASS_MIN_BLOCKS 0
-#endif
-/// Threads per block of the passes when TWOPHASE_SPH_PASS_MIN_BLOCKS > 0.
-#ifndef TWOPHASE_SPH_PASS_BLOCK
-#define TWOPHASE_SPH_PASS_BLOCK 256
-#endif
-
 namespace twophase_sph {
+
+/// How the per-particle passes are launched on a CUDA device.
+/// \tparam MinBlocks minimum resident blocks per SM asked of the CUDA compiler for every pass (the
+///         second argument of __launch_bounds__, with blocks of `Block` threads): ptxas then holds
+///         each pass under 65536 / (block × blocks) registers, spilling if it must. 0 (the
+///         default): the passes run through thrust::for_each, whose kernel bounds only the block
+///         size. A knob for measuring occupancy against spills on a GPU (benchmarks/NOTES.md); no
+///         effect on host backends.
+/// \tparam Block threads per block of the passes when MinBlocks > 0 [256].
+/// Chosen per physics with the option tps::pass_launch<MinBlocks, Block>.
+template <int MinBlocks = 0, int Block = 256>
+struct launch_bounds {
+  static_assert(MinBlocks >= 0, "twophase_sph: launch_bounds needs MinBlocks >= 0 (0: thrust's own launch)");
+  static_assert(Block > 0 && Block <= 1024 && Block % 32 == 0,
+                "twophase_sph: launch_bounds needs a Block of whole warps, at most 1024 threads");
+  static constexpr int min_blocks = MinBlocks;
+  static constexpr int block = Block;
+};
+
+struct pass_launch_key {};
+/// Selects the launch_bounds of a physics' per-particle passes (default: thrust's launch).
+template <int MinBlocks = 0, int Block = 256>
+struct pass_launch : option<pass_launch_key, launch_bounds<MinBlocks, Block>> {};
 
 /// Particles [first, first + count), or, when `index` is not null, particles index[0 .. count)
 /// (a pointer into memory of the pass's space: device memory under a device backend).
@@ -55,11 +65,11 @@ struct at_selection {
   TWOPHASE_SPH_HOST_DEVICE void operator()(int i) const { f(index ? int(index[i]) : first + i); }
 };
 
-#if TWOPHASE_SPH_DETAIL_CUDA_COMPILER && THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA && TWOPHASE_SPH_PASS_MIN_BLOCKS > 0
-/// One thread per selected particle, under the launch bounds above.
-template <class F>
-__global__ void __launch_bounds__(TWOPHASE_SPH_PASS_BLOCK, TWOPHASE_SPH_PASS_MIN_BLOCKS) pass_kernel(F f, int n) {
-  const int i = int(blockIdx.x) * TWOPHASE_SPH_PASS_BLOCK + int(threadIdx.x);
+#if TWOPHASE_SPH_DETAIL_CUDA_COMPILER && THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
+/// One thread per selected particle, under the launch bounds (Block, MinBlocks).
+template <int Block, int MinBlocks, class F>
+__global__ void __launch_bounds__(Block, MinBlocks) pass_kernel(F f, int n) {
+  const int i = int(blockIdx.x) * Block + int(threadIdx.x);
   if (i < n) f(i);
 }
 #define TWOPHASE_SPH_DETAIL_OWN_PASS_KERNEL 1
@@ -69,16 +79,18 @@ __global__ void __launch_bounds__(TWOPHASE_SPH_PASS_BLOCK, TWOPHASE_SPH_PASS_MIN
 }  // namespace detail
 
 /// Runs the per-particle functor `f` (callable as f(int) on the policy's side) on every particle
-/// of `s`, with the execution policy `policy` (Space::policy()).
-template <class Policy, class F>
+/// of `s`, with the execution policy `policy` (Space::policy()), launched as `Launch` says (a
+/// launch_bounds; the default is thrust's launch).
+template <class Launch = launch_bounds<>, class Policy, class F>
 void for_each_selected(Policy&& policy, const particle_selection& s, const F& f) {
   if (s.empty()) return;
   const detail::at_selection<F> g{f, s.index, s.first};
 #if TWOPHASE_SPH_DETAIL_OWN_PASS_KERNEL
-  if constexpr (std::is_same_v<std::decay_t<Policy>, std::decay_t<decltype(memory::device::policy())>>) {
+  if constexpr (Launch::min_blocks > 0 &&
+                std::is_same_v<std::decay_t<Policy>, std::decay_t<decltype(memory::device::policy())>>) {
     // the default stream, as thrust's par_nosync: queued after the work before it
-    detail::pass_kernel<<<(s.count + TWOPHASE_SPH_PASS_BLOCK - 1) / TWOPHASE_SPH_PASS_BLOCK, TWOPHASE_SPH_PASS_BLOCK>>>(
-        g, s.count);
+    constexpr int block = Launch::block;
+    detail::pass_kernel<block, Launch::min_blocks><<<(s.count + block - 1) / block, block>>>(g, s.count);
     check_launch("a per-particle pass");
   } else
 #endif

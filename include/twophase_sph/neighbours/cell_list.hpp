@@ -109,17 +109,18 @@ struct flag_occupied_cell {
 /// \tparam Dim   2 or 3.  \tparam Real float or double.
 /// \tparam Order linear_order (default) or morton_order: the memory order of the sorted particles.
 /// \tparam Space memory::device (default) or memory::host; must match the particle_set's.
+/// \tparam Visits the visit_tuning of the views it hands out (cell_list_view.hpp) [visit_tuning<>].
 ///
 /// `build(particles, box, support)` wraps periodic positions, checks that every particle is
 /// finite and inside the box (std::runtime_error naming the particle otherwise), sorts particles
 /// by cell key, reorders every field of the set with the same permutation, and fills the cell
 /// ranges. After it, `view(particles)` gives the neighbour-iteration interface.
-template <int Dim, class Real, class Order = linear_order, class Space = memory::device>
+template <int Dim, class Real, class Order = linear_order, class Space = memory::device, class Visits = visit_tuning<>>
 class cell_list {
  public:
   template <class T>
   using vector_type = typename Space::template vector<T>;
-  using view_type = cell_list_view<Dim, Real>;
+  using view_type = cell_list_view<Dim, Real, Visits>;
   using order = Order;
 
   template <class Fields>

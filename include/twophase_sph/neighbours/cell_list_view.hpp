@@ -11,38 +11,45 @@
 /// **Batched visits.** Only about one candidate in 3 (2D) to 6 (3D) of the 3^Dim cells is a
 /// neighbour. On a GPU the 32 threads of a warp test their candidates in lock step, so if the pair
 /// work ran at each hit, nearly every step would have some thread with a hit and the warp would
-/// pay the pair work once per *candidate*, not per neighbour. With TWOPHASE_SPH_NEIGHBOUR_BATCH > 0,
-/// for_each_neighbour first collects up to TWOPHASE_SPH_NEIGHBOUR_BATCH hits per thread (index, r_ab and r²), and runs the
+/// pay the pair work once per *candidate*, not per neighbour. With a batch B > 0 (visit_tuning),
+/// for_each_neighbour first collects up to B hits per thread (index, r_ab and r²), and runs the
 /// pair work on the collected hits when any thread of the warp has a full batch (a warp vote),
 /// and at the end. The hits are visited in candidate order either way, so sums are bit-identical
-/// to the unbatched loop. TWOPHASE_SPH_NEIGHBOUR_BATCH sets the batch (0: the plain loop).
+/// to the unbatched loop (B = 0: the plain loop).
+///
+/// The tuning is a template parameter of the view (and of cell_list), chosen per physics with the
+/// option tps::neighbour_visits<B, MergedRows>; two translation units with different choices
+/// instantiate different types, so they may live in one program.
 #pragma once
 
 #include "twophase_sph/core/macros.hpp"
+#include "twophase_sph/core/options.hpp"
 #include "twophase_sph/core/vector.hpp"
 #include "twophase_sph/neighbours/cell_grid.hpp"
 
 #include <cmath>
 #include <cstdint>
 
-/// Neighbours collected per thread before the pair work runs (0: no batching). See the file
-/// comment. Default 0 until the batched loop has been measured and validated on a GPU
-/// (benchmarks/NOTES.md); the benchmark target dam_break_3d_benchmark_batched builds it with 8.
-/// On CPUs, which have no lock-step threads, batches cost 0-10 %.
-#ifndef TWOPHASE_SPH_NEIGHBOUR_BATCH
-#define TWOPHASE_SPH_NEIGHBOUR_BATCH 0
-#endif
-
-/// 1: for_each_candidate visits the cells of a row along x that follow each other in memory as one
-/// range (see there); 0: cell by cell. Same candidates in the same order either way.
-#ifndef TWOPHASE_SPH_MERGED_ROWS
-#define TWOPHASE_SPH_MERGED_ROWS 1
-#endif
-
 namespace twophase_sph::neighbours {
 
-template <int Dim, class Real>
+/// How the neighbour loop visits candidates (see the file comment).
+/// 	param Batch neighbours collected per thread before the pair work runs (0: no batching).
+///         Default 0 until the batched loop has been measured and validated on a GPU
+///         (benchmarks/NOTES.md); the benchmark target dam_break_3d_benchmark_batched uses 8.
+///         On CPUs, which have no lock-step threads, batches cost 0-10 %.
+/// 	param MergedRows true: for_each_candidate visits the cells of a row along x that follow each
+///         other in memory as one range (see there); false: cell by cell. Same candidates in the
+///         same order either way.
+template <int Batch = 0, bool MergedRows = true>
+struct visit_tuning {
+  static_assert(Batch >= 0 && Batch <= 64, "twophase_sph: the neighbour batch must be in [0, 64]");
+  static constexpr int batch = Batch;
+  static constexpr bool merged_rows = MergedRows;
+};
+
+template <int Dim, class Real, class Visits = visit_tuning<>>
 struct cell_list_view {
+  using visits = Visits;
   cell_grid<Dim, Real> grid;
   const std::uint32_t* cell_begin;  ///< first particle of each cell (row-major cell index)
   const std::uint32_t* cell_end;    ///< one past the last particle of each cell
@@ -63,7 +70,7 @@ struct cell_list_view {
   /// memory order; the neighbours (r2 < support²) are therefore visited in the same order as a
   /// plain loop over all the cells, bit for bit.
   ///
-  /// With TWOPHASE_SPH_MERGED_ROWS (the default), the cells of a row along x whose particle
+  /// With Visits::merged_rows (the default), the cells of a row along x whose particle
   /// ranges follow each other in memory (linear order, no appended ghosts between them) are
   /// visited as one range: one loop per row instead of one per cell, the same candidates in the
   /// same order (so bit-identical sums); cells that are not adjacent in memory (Morton order,
@@ -135,12 +142,12 @@ struct cell_list_view {
             const unsigned cell = grid.linear_index(cb);
             b0 = cell_begin[cell], e0 = cell_end[cell];
             if (b0 >= e0) continue;  // empty: neither extends nor breaks the range
-#if TWOPHASE_SPH_MERGED_ROWS
-            if (run_end == b0 && run_shift == sx && run_begin < run_end) {
-              run_end = e0;
-              continue;
+            if constexpr (Visits::merged_rows) {
+              if (run_end == b0 && run_shift == sx && run_begin < run_end) {
+                run_end = e0;
+                continue;
+              }
             }
-#endif
           }
           shift[0] = run_shift;
           for (std::uint32_t b = run_begin; b < run_end; ++b) {
@@ -155,10 +162,10 @@ struct cell_list_view {
   }
 
   /// Calls fn(b, r_ab, r2) for every neighbour b of x_a (r2 < support²), in candidate order,
-  /// batched by TWOPHASE_SPH_NEIGHBOUR_BATCH (see the file comment).
+  /// batched by Visits::batch (see the file comment).
   template <class Fn>
   TWOPHASE_SPH_FORCEINLINE void for_each_neighbour(const vec<Dim, Real>& x_a, Fn&& fn) const {
-    for_each_neighbour_batched<TWOPHASE_SPH_NEIGHBOUR_BATCH>(x_a, fn);
+    for_each_neighbour_batched<Visits::batch>(x_a, fn);
   }
 
   /// for_each_neighbour with an explicit batch size (0: fn runs at each hit of the candidate loop).
@@ -202,3 +209,11 @@ struct cell_list_view {
 };
 
 }  // namespace twophase_sph::neighbours
+
+namespace twophase_sph {
+struct neighbour_visits_key {};
+/// Selects how a physics' neighbour loops visit candidates (neighbours::visit_tuning): a batch of
+/// B hits per thread (default 0) and merged rows (default true). Results do not depend on it.
+template <int Batch = 0, bool MergedRows = true>
+struct neighbour_visits : option<neighbour_visits_key, neighbours::visit_tuning<Batch, MergedRows>> {};
+}  // namespace twophase_sph

@@ -17,10 +17,10 @@
 
 namespace twophase_sph::operators {
 
-template <int Dim, class Real, class View, class Kernel>
+template <int Dim, class Real, class View, class Kernel, class Cells = neighbours::cell_list_view<Dim, Real>>
 struct mixture_shepard_density {
   View v;
-  neighbours::cell_list_view<Dim, Real> cells;
+  Cells cells;  ///< a neighbours::cell_list_view
   Kernel kernel;
   Real* out;  ///< ρ̄_f per particle (walls: 0, untouched by pass 2)
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {

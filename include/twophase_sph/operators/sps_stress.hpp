@@ -13,10 +13,10 @@
 
 namespace twophase_sph::operators {
 
-template <int Dim, class Real, class View, class Kernel, class Turbulence>
+template <int Dim, class Real, class View, class Kernel, class Turbulence, class Cells = neighbours::cell_list_view<Dim, Real>>
 struct sps_stress_pass {
   View v;
-  neighbours::cell_list_view<Dim, Real> cells;
+  Cells cells;  ///< a neighbours::cell_list_view
   Kernel kernel;
   Turbulence turbulence;
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {

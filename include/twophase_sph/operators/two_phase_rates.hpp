@@ -76,10 +76,10 @@ struct two_phase_constants {
 };
 
 template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Flux, class Drag,
-          class Turbulence, bool HasStress>
+          class Turbulence, bool HasStress, class Cells = neighbours::cell_list_view<Dim, Real>>
 struct two_phase_rates {
   View v;
-  neighbours::cell_list_view<Dim, Real> cells;
+  Cells cells;  ///< a neighbours::cell_list_view
   Kernel kernel;
   Viscosity viscosity;
   Diffusion diffusion;

@@ -40,10 +40,10 @@ TWOPHASE_SPH_FORCEINLINE Real strain_rate_magnitude(const mat<Dim, Real>& G) {
 }
 
 /// \tparam Pressure a sediment-pressure policy; \tparam Turbulence no_turbulence or damped_smagorinsky.
-template <int Dim, class Real, class View, class Kernel, class Pressure, class Turbulence>
+template <int Dim, class Real, class View, class Kernel, class Pressure, class Turbulence, class Cells = neighbours::cell_list_view<Dim, Real>>
 struct two_phase_stress_pass {
   View v;
-  neighbours::cell_list_view<Dim, Real> cells;
+  Cells cells;  ///< a neighbours::cell_list_view
   Kernel kernel;
   Pressure sediment_pressure;
   Turbulence turbulence;

@@ -32,10 +32,10 @@ struct update_pressure {
 
 /// The rates functor. \tparam Kernel a smoothing kernel; \tparam Viscosity and \tparam Diffusion
 /// policies from closures/ (see their files for what they must provide).
-template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Turbulence>
+template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Turbulence, class Cells = neighbours::cell_list_view<Dim, Real>>
 struct wcsph_rates {
   View v;
-  neighbours::cell_list_view<Dim, Real> cells;
+  Cells cells;  ///< a neighbours::cell_list_view
   Kernel kernel;
   Viscosity viscosity;
   Diffusion diffusion;
@@ -104,10 +104,10 @@ struct wcsph_rates {
 
 /// Shepard filter, first half: ρ̄_a = Σ_b m_b W_ab / Σ_b (m_b/ρ_b) W_ab over fluid neighbours b,
 /// written into `out` (fluid a only; walls copy their density).
-template <int Dim, class Real, class View, class Kernel>
+template <int Dim, class Real, class View, class Kernel, class Cells = neighbours::cell_list_view<Dim, Real>>
 struct shepard_density {
   View v;
-  neighbours::cell_list_view<Dim, Real> cells;
+  Cells cells;  ///< a neighbours::cell_list_view
   Kernel kernel;
   Real* out;
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {

@@ -11,6 +11,8 @@
 /// | tps::density_filter<F> | filters::none, filters::shepard | filters::none |
 /// | tps::turbulence<T> | closures::no_turbulence, smagorinsky_sps | no_turbulence |
 /// | tps::integrator<I> | integrators::predictor_corrector, symplectic | predictor_corrector |
+/// | tps::neighbour_visits<B, M> | neighbour batch B ≥ 0, merged rows M (neighbours/cell_list_view.hpp) | <0, true> |
+/// | tps::pass_launch<N, T> | CUDA launch bounds of the passes (core/particle_selection.hpp) | <0, 256>: thrust's |
 ///
 /// (viscosity_closure, density_diffusion_closure, density_filter_closure, sps_turbulence_closure,
 /// integrator_closure; the kernel is a smoothing_kernel.)
@@ -30,11 +32,13 @@
 #include "twophase_sph/core/closure_concepts.hpp"
 #include "twophase_sph/core/fields.hpp"
 #include "twophase_sph/core/options.hpp"
+#include "twophase_sph/core/particle_selection.hpp"
 #include "twophase_sph/core/particle_view.hpp"
 #include "twophase_sph/core/policy_family.hpp"
 #include "twophase_sph/integrators/integrators.hpp"
 #include "twophase_sph/kernels/kernel_option.hpp"
 #include "twophase_sph/kernels/wendland_c2.hpp"
+#include "twophase_sph/neighbours/cell_list_view.hpp"
 #include "twophase_sph/neighbours/cell_order.hpp"
 
 #include <type_traits>
@@ -79,7 +83,7 @@ struct density_filter : option<density_filter_key, F> {
 template <class... Options>
 struct single_phase {
   using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, density_diffusion_key, density_filter_key,
-                               integrator_key, turbulence_key>;
+                               integrator_key, turbulence_key, neighbour_visits_key, pass_launch_key>;
   static_assert(check_options<accepted, Options...>(), "twophase_sph: invalid single_phase options (see above)");
 
   static constexpr bool is_two_phase = false;
@@ -98,6 +102,8 @@ struct single_phase {
                                              Options...>::template type<Dim, Real>;
   using density_filter = option_value_t<density_filter_key, filters::none, Options...>;
   using integrator = option_value_t<integrator_key, integrators::predictor_corrector, Options...>;
+  using neighbour_visits = option_value_t<neighbour_visits_key, neighbours::visit_tuning<>, Options...>;
+  using pass_launch = option_value_t<pass_launch_key, launch_bounds<>, Options...>;
 
   // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
   static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),

@@ -13,6 +13,8 @@
 /// | tps::sediment_pressure<P> | closures::no_sediment_pressure, contact_pressure, contact_and_collision_pressure | no_sediment_pressure |
 /// | tps::turbulence<T> | closures::no_turbulence, damped_smagorinsky | no_turbulence |
 /// | tps::density_filter<F> | filters::none, filters::shepard (the mixture Shepard filter) | filters::shepard (every 10 steps: see operators/two_phase_rates.hpp, "Stability") |
+/// | tps::neighbour_visits<B, M> | neighbour batch B ≥ 0, merged rows M (neighbours/cell_list_view.hpp) | <0, true> |
+/// | tps::pass_launch<N, T> | CUDA launch bounds of the passes (core/particle_selection.hpp) | <0, 256>: thrust's |
 ///
 /// The equation of state is the mixture EOS (closures/sediment/mixture_eos.hpp); the integrator is
 /// the predictor–corrector with the drag integrated exactly (integrators/two_phase_predictor_corrector.hpp).
@@ -65,7 +67,8 @@ struct sediment_pressure : option<sediment_pressure_key, real_policy_family<P>> 
 template <class... Options>
 struct two_phase {
   using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, density_diffusion_key, drag_key,
-                               sediment_flux_key, sediment_pressure_key, turbulence_key, density_filter_key>;
+                               sediment_flux_key, sediment_pressure_key, turbulence_key, density_filter_key,
+                               neighbour_visits_key, pass_launch_key>;
   static_assert(check_options<accepted, Options...>(), "twophase_sph: invalid two_phase options (see above)");
 
   static constexpr bool is_two_phase = true;
@@ -93,6 +96,8 @@ struct two_phase {
   using turbulence = typename option_value_t<turbulence_key, policy_family<closures::no_turbulence>,
                                              Options...>::template type<Dim, Real>;
   using density_filter = option_value_t<density_filter_key, filters::shepard, Options...>;
+  using neighbour_visits = option_value_t<neighbour_visits_key, neighbours::visit_tuning<>, Options...>;
+  using pass_launch = option_value_t<pass_launch_key, launch_bounds<>, Options...>;
 
   // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
   static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),

@@ -315,7 +315,7 @@ TEMPLATE_TEST_CASE("trimmed, merged rows visit the neighbours cell by cell, in o
                    (cfg<2, double, nb::linear_order>), (cfg<3, float, nb::linear_order>),
                    (cfg<3, double, nb::morton_order>)) {
   // for_each_candidate visits the cells of a row along x that follow each other in memory as one
-  // range (TWOPHASE_SPH_MERGED_ROWS): the neighbours and their order must be those of a plain
+  // range (visit_tuning's merged_rows, the default): the neighbours and their order must be those of a plain
   // cell-by-cell loop, bit for bit (order-sensitive digests, no tolerance), with empty cells,
   // a periodic x axis (the wrapped cell must stay a range of its own) and Morton order (no merge).
   // It also skips the rows and cells that lie beyond the support (row trimming): that must drop
