@@ -45,7 +45,8 @@ class simulation {
   using diffusion_type = typename model_type::diffusion_type;
   using turbulence_type = typename model_type::turbulence_type;
   using parameters = typename model_type::parameters;
-  using cell_list_type = neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space>;
+  using cell_list_type =
+      neighbours::cell_list<Dim, Real, typename Physics::cell_order, Space, typename Physics::neighbour_visits>;
   static constexpr bool has_stress_pass = model_type::has_stress_pass;
   static_assert(simulation_model<model_type, cell_list_type>,
                 "twophase_sph: the model of this physics does not meet simulation_model (driver/simulation_model.hpp)");

@@ -6,6 +6,7 @@
 
 #include "twophase_sph/boundaries/dynamic_boundary.hpp"
 #include "twophase_sph/closures/tait.hpp"
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/execution.hpp"
 #include "twophase_sph/core/particle_selection.hpp"
 #include "twophase_sph/core/particle_set.hpp"
@@ -14,6 +15,7 @@
 #include "twophase_sph/driver/simulation_model.hpp"
 #include "twophase_sph/driver/wall_geometry.hpp"
 #include "twophase_sph/integrators/time_step.hpp"
+#include "twophase_sph/neighbours/cell_list_view.hpp"
 #include "twophase_sph/operators/sps_stress.hpp"
 #include "twophase_sph/operators/wcsph_rates.hpp"
 #include "twophase_sph/scenes/scene.hpp"
@@ -34,7 +36,7 @@ struct simulation_parameters {
   typename closures::tait<Real>::params eos{};
   typename Physics::template viscosity<Dim, Real>::params viscosity{};
   typename Physics::template density_diffusion<Dim, Real>::params diffusion{};
-  /// Turbulence parameters (for SPS the filter width Δ is set to the scene's dx).
+  /// Turbulence parameters (for SPS the filter width Δ is the scene's dx, given in a closure_context).
   typename Physics::template turbulence<Dim, Real>::params turbulence{};
   vec<Dim, Real> body_force = vec<Dim, Real>::Zero();  ///< added to gravity (per unit mass)
   Real cfl = Real(0.2);        ///< Courant factor of the adaptive step [0.2]
@@ -103,15 +105,16 @@ class single_phase_model {
   using eos_type = closures::tait<Real>;
   using observables = fluid_observables<Real>;
   using parameters = simulation_parameters<Dim, Real, Physics>;
+  using cells_view_type = neighbours::cell_list_view<Dim, Real, typename Physics::neighbour_visits>;
+  using launch_type = typename Physics::pass_launch;  // launch bounds of the per-particle passes
   static constexpr bool has_stress_pass = turbulence_type::enabled;
   static constexpr bool has_density_filter = Physics::density_filter::enabled;
   static constexpr const char* setup_name = "simulation setup";
   static constexpr const char* rates_name = "wcsph_rates";
 
   single_phase_model(const scenes::scene<Dim, Real>& s, const parameters& p)
-      : prm_(validated(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos), turb_{p.turbulence} {
-    if constexpr (turbulence_type::enabled) turb_.prm.delta = s.dx;
-  }
+      : prm_(validated(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos),
+        turb_(p.turbulence, closure_context<Real>{s.dx}) {}
 
   /// The particles of scene `s` at t = 0 (hydrostatic density below s.surface_level, mass
   /// ρ0 dx^Dim, id = index in the scene), on the host.
@@ -143,20 +146,21 @@ class single_phase_model {
   const eos_type& eos() const { return eos_; }
 
   void pressure_pass(const particle_selection& s, set_type& p) const {
-    for_each_selected(Space::policy(), s, operators::update_pressure<view_type, Real>{p.view(), eos_});
+    for_each_selected<launch_type>(Space::policy(), s, operators::update_pressure<view_type, Real>{p.view(), eos_});
   }
   template <class Cells>
   void stress_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
     if constexpr (has_stress_pass)
-      for_each_selected(Space::policy(), s,
-                        operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type>{
+      for_each_selected<launch_type>(Space::policy(), s,
+                        operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type, cells_view_type>{
                             p.view(), cells.view(p), kernel, turb_});
   }
   template <class Cells>
   void rates_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
-    for_each_selected(
+    for_each_selected<launch_type>(
         Space::policy(), s,
-        operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type>{
+        operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type,
+                               cells_view_type>{
             p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity}, diffusion_type{prm_.diffusion}, turb_,
             eos_, gravity_});
   }
@@ -195,7 +199,7 @@ class single_phase_model {
   void density_filter(set_type& p, const Cells& cells, const kernel_type& kernel) const {
     const auto v = p.view();
     Real* out = thrust::raw_pointer_cast(p.template component<fields::density_rate>().data());
-    for_all(p, operators::shepard_density<Dim, Real, view_type, kernel_type>{v, cells.view(p), kernel, out});
+    for_all(p, operators::shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells.view(p), kernel, out});
     for_all(p, detail::copy_density<view_type, Real>{v, out});
     check_launch("shepard filter");
   }
@@ -219,7 +223,7 @@ class single_phase_model {
   }
   template <class F>
   static void for_all(const set_type& p, const F& f) {
-    for_each_selected(Space::policy(), particle_selection::range(0, p.size()), f);
+    for_each_selected<launch_type>(Space::policy(), particle_selection::range(0, p.size()), f);
   }
 
   parameters prm_;

@@ -7,6 +7,7 @@
 
 #include "twophase_sph/boundaries/dynamic_boundary.hpp"
 #include "twophase_sph/closures/sediment/mixture_eos.hpp"
+#include "twophase_sph/core/closure_arguments.hpp"
 #include "twophase_sph/core/execution.hpp"
 #include "twophase_sph/core/particle_selection.hpp"
 #include "twophase_sph/core/particle_set.hpp"
@@ -17,6 +18,7 @@
 #include "twophase_sph/driver/wall_geometry.hpp"
 #include "twophase_sph/integrators/two_phase_predictor_corrector.hpp"
 #include "twophase_sph/integrators/two_phase_time_step.hpp"
+#include "twophase_sph/neighbours/cell_list_view.hpp"
 #include "twophase_sph/operators/mixture_shepard.hpp"
 #include "twophase_sph/operators/two_phase_rates.hpp"
 #include "twophase_sph/operators/two_phase_stress.hpp"
@@ -54,13 +56,15 @@ class two_phase_model {
   using eos_type = closures::mixture_tait<Real>;
   using observables = two_phase_observables;
   using parameters = two_phase_parameters<Dim, Real, Physics>;
+  using cells_view_type = neighbours::cell_list_view<Dim, Real, typename Physics::neighbour_visits>;
+  using launch_type = typename Physics::pass_launch;  // launch bounds of the per-particle passes
   static constexpr bool has_stress_pass = Physics::has_stress_pass;
   static constexpr bool has_density_filter = Physics::density_filter::enabled;
   static constexpr const char* setup_name = "two-phase simulation setup";
   static constexpr const char* rates_name = "two_phase_rates";
 
   two_phase_model(const scenes::scene<Dim, Real>& s, const parameters& p)
-      : prm_(synced(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos) {}
+      : prm_(synced(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos), context_(closure_context_of(s, p)) {}
 
   /// The particles of scene `s` at t = 0 (mixture EOS density from the scene's pressure or,
   /// when it gives none, the hydrostatic pressure of the mixture of its α_s; id = index in the
@@ -106,37 +110,39 @@ class two_phase_model {
   const eos_type& eos() const { return eos_; }
 
   void pressure_pass(const particle_selection& s, set_type& p) const {
-    for_each_selected(Space::policy(), s, operators::update_mixture_pressure<view_type, Real>{p.view(), eos_});
+    for_each_selected<launch_type>(Space::policy(), s, operators::update_mixture_pressure<view_type, Real>{p.view(), eos_});
   }
   template <class Cells>
   void stress_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
     if constexpr (has_stress_pass)
-      for_each_selected(
+      for_each_selected<launch_type>(
           Space::policy(), s,
-          operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type>{
-              p.view(), cells.view(p), kernel, pressure_type{prm_.sediment_pressure}, turbulence_type{prm_.turbulence},
-              prm_.rho_s});
+          operators::two_phase_stress_pass<Dim, Real, view_type, kernel_type, pressure_type, turbulence_type,
+                                           cells_view_type>{p.view(), cells.view(p), kernel,
+                                                            pressure_type(prm_.sediment_pressure, context_),
+                                                            turbulence_type(prm_.turbulence, context_), prm_.rho_s});
   }
   template <class Cells>
   void rates_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
-    for_each_selected(Space::policy(), s,
+    const drag_type drag(prm_.drag, context_);
+    for_each_selected<launch_type>(Space::policy(), s,
                       operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
-                                                 flux_type, drag_type, turbulence_type, has_stress_pass>{
+                                                 flux_type, drag_type, turbulence_type, has_stress_pass, cells_view_type>{
                           p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity},
-                          diffusion_type{prm_.diffusion}, flux_type{prm_.sediment_flux}, drag_type{prm_.drag},
-                          turbulence_type{prm_.turbulence}, eos_,
+                          diffusion_type{prm_.diffusion}, flux_type(prm_.sediment_flux, context_, drag), drag,
+                          turbulence_type(prm_.turbulence, context_), eos_,
                           operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
   }
 
   void predict(set_type& p, Real dt) const {
     const auto v = p.view();
-    for_all(p, integrators::two_phase_predict<view_type, Real, drag_type>{v, dt, drag_type{prm_.drag}, prm_.rho_s,
+    for_all(p, integrators::two_phase_predict<view_type, Real, drag_type>{v, dt, drag_type(prm_.drag, context_), prm_.rho_s,
                                                                            prm_.held_axes});
     for_all(p, boundaries::wall_density_floor<view_type, Real>{v, prm_.eos.rho_f0});
   }
   void correct(set_type& p, Real dt) const {
     const auto v = p.view();
-    for_all(p, integrators::two_phase_correct<view_type, Real, drag_type>{v, dt, drag_type{prm_.drag}, prm_.rho_s,
+    for_all(p, integrators::two_phase_correct<view_type, Real, drag_type>{v, dt, drag_type(prm_.drag, context_), prm_.rho_s,
                                                                            prm_.held_axes});
     for_all(p, boundaries::wall_density_floor<view_type, Real>{v, prm_.eos.rho_f0});
   }
@@ -168,7 +174,7 @@ class two_phase_model {
   void density_filter(set_type& p, const Cells& cells, const kernel_type& kernel) const {
     const auto v = p.view();
     Real* scratch = thrust::raw_pointer_cast(p.template component<fields::density_rate>().data());
-    for_all(p, operators::mixture_shepard_density<Dim, Real, view_type, kernel_type>{v, cells.view(p), kernel, scratch});
+    for_all(p, operators::mixture_shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells.view(p), kernel, scratch});
     for_all(p, operators::apply_mixture_shepard<view_type, Real>{v, scratch});
     check_launch("mixture shepard filter");
   }
@@ -185,18 +191,17 @@ class two_phase_model {
   }
 
  private:
+  /// What the closures are told of the run: ρ_s, ρ_f0, |g| (without the body force) and dx.
+  static two_phase_context<Real> closure_context_of(const scenes::scene<Dim, Real>& s, const parameters& p) {
+    return two_phase_context<Real>{{s.dx}, p.rho_s, p.eos.rho_f0, std::sqrt(norm2<Dim, Real>(s.gravity))};
+  }
+
+  /// `p` once the scene, the parameters and the drag (its optional validate()) are checked.
   static parameters synced(const scenes::scene<Dim, Real>& s, const parameters& p, bool check_scene = true) {
     if (check_scene) s.validate();
     p.validate();
-    parameters q = p;
-    q.drag.rho_s = p.rho_s;
-    q.drag.rho_f = p.eos.rho_f0;
-    q.drag.g = std::sqrt(norm2<Dim, Real>(s.gravity));
-    q.sediment_flux.n = p.drag.n;
-    if constexpr (requires { q.sediment_pressure.rho_s; }) q.sediment_pressure.rho_s = p.rho_s;
-    if constexpr (requires { q.turbulence.delta; }) q.turbulence.delta = s.dx;
-    drag_type{q.drag}.validate();
-    return q;
+    if constexpr (requires(const drag_type& d) { d.validate(); }) drag_type(p.drag, closure_context_of(s, p)).validate();
+    return p;
   }
 
   /// The scene's pressure is the mixture's for the densities recorded with it: the parameters
@@ -231,12 +236,13 @@ class two_phase_model {
 
   template <class F>
   static void for_all(const set_type& p, const F& f) {
-    for_each_selected(Space::policy(), particle_selection::range(0, p.size()), f);
+    for_each_selected<launch_type>(Space::policy(), particle_selection::range(0, p.size()), f);
   }
 
   parameters prm_;
   vec<Dim, Real> gravity_;
   eos_type eos_;
+  two_phase_context<Real> context_;  // handed to the closures this model builds
 };
 
 template <class Physics>

@@ -13,11 +13,20 @@
 /// | tps::sediment_pressure<P> | closures::no_sediment_pressure, contact_pressure, contact_and_collision_pressure | no_sediment_pressure |
 /// | tps::turbulence<T> | closures::no_turbulence, damped_smagorinsky | no_turbulence |
 /// | tps::density_filter<F> | filters::none, filters::shepard (the mixture Shepard filter) | filters::shepard (every 10 steps: see operators/two_phase_rates.hpp, "Stability") |
+/// | tps::neighbour_visits<B, M> | neighbour batch B ≥ 0, merged rows M (neighbours/cell_list_view.hpp) | <0, true> |
+/// | tps::pass_launch<N, T> | CUDA launch bounds of the passes (core/particle_selection.hpp) | <0, 256>: thrust's |
 ///
 /// The equation of state is the mixture EOS (closures/sediment/mixture_eos.hpp); the integrator is
 /// the predictor–corrector with the drag integrated exactly (integrators/two_phase_predictor_corrector.hpp).
 /// A closure that is not chosen costs nothing: no field is allocated for it and no pass runs
 /// (the stress pass runs only with a sediment pressure or a turbulence model).
+///
+/// Besides the library's choices listed, any type of one's own that satisfies the family's concept
+/// (core/closure_concepts.hpp: drag_closure, sediment_flux_closure, sediment_pressure_closure,
+/// two_phase_turbulence_closure, viscosity_closure, density_diffusion_closure,
+/// density_filter_closure) may be given, from one's own file: each choice is checked here, when
+/// the options are resolved, with one message per missing member (docs/extending.md). The
+/// simulation builds the closures with a two_phase_context (core/closure_arguments.hpp).
 #pragma once
 
 #include "twophase_sph/closures/sediment/damped_smagorinsky.hpp"
@@ -26,6 +35,7 @@
 #include "twophase_sph/closures/sediment/no_sediment_pressure.hpp"
 #include "twophase_sph/closures/sediment/sediment_flux.hpp"
 #include "twophase_sph/closures/sediment/sediment_pressure.hpp"
+#include "twophase_sph/core/closure_concepts.hpp"
 #include "twophase_sph/physics/single_phase.hpp"
 
 #include <type_traits>
@@ -57,7 +67,8 @@ struct sediment_pressure : option<sediment_pressure_key, real_policy_family<P>> 
 template <class... Options>
 struct two_phase {
   using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, density_diffusion_key, drag_key,
-                               sediment_flux_key, sediment_pressure_key, turbulence_key, density_filter_key>;
+                               sediment_flux_key, sediment_pressure_key, turbulence_key, density_filter_key,
+                               neighbour_visits_key, pass_launch_key>;
   static_assert(check_options<accepted, Options...>(), "twophase_sph: invalid two_phase options (see above)");
 
   static constexpr bool is_two_phase = true;
@@ -85,11 +96,31 @@ struct two_phase {
   using turbulence = typename option_value_t<turbulence_key, policy_family<closures::no_turbulence>,
                                              Options...>::template type<Dim, Real>;
   using density_filter = option_value_t<density_filter_key, filters::shepard, Options...>;
+  using neighbour_visits = option_value_t<neighbour_visits_key, neighbours::visit_tuning<>, Options...>;
+  using pass_launch = option_value_t<pass_launch_key, launch_bounds<>, Options...>;
 
-  static_assert(std::is_same_v<turbulence<2, float>, closures::no_turbulence<2, float>> ||
-                    std::is_same_v<turbulence<2, float>, closures::damped_smagorinsky<2, float>>,
-                "twophase_sph: two_phase takes tps::turbulence<closures::no_turbulence> or "
-                "tps::turbulence<closures::damped_smagorinsky>");
+  // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
+  static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),
+                "twophase_sph: tps::viscosity<V> needs a viscosity closure family V<Dim, Real> (see above)");
+  static_assert(check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
+                    check_density_diffusion<density_diffusion<3, double>, 3, double>(),
+                "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
+  static_assert(check_drag<drag<float>, float>() && check_drag<drag<double>, double>(),
+                "twophase_sph: tps::drag<D> needs a drag closure family D<Real> (see above)");
+  static_assert(check_sediment_flux<sediment_flux<2, float>, float, drag<float>>() &&
+                    check_sediment_flux<sediment_flux<3, double>, double, drag<double>>(),
+                "twophase_sph: tps::sediment_flux<F> needs a sediment-flux closure family F<Dim, Real> (see above)");
+  static_assert(check_sediment_pressure<sediment_pressure<float>, float>() &&
+                    check_sediment_pressure<sediment_pressure<double>, double>(),
+                "twophase_sph: tps::sediment_pressure<P> needs a sediment-pressure closure family P<Real> (see above)");
+  static_assert(check_two_phase_turbulence<turbulence<2, float>, 2, float>() &&
+                    check_two_phase_turbulence<turbulence<3, double>, 3, double>(),
+                "twophase_sph: two_phase's tps::turbulence<T> needs a two-phase turbulence closure family T<Dim, Real> "
+                "(closures::no_turbulence, closures::damped_smagorinsky or one's own, see above)");
+  static_assert(check_density_filter<density_filter>(), "twophase_sph: tps::density_filter<F> needs a density filter");
+  static_assert(check_mixture_equation_of_state<closures::mixture_tait<float>, float>() &&
+                    check_mixture_equation_of_state<closures::mixture_tait<double>, double>(),
+                "twophase_sph: the mixture equation of state must satisfy mixture_equation_of_state");
 
   /// True when the stress pass (velocity gradients, p_s, ν_s, ν_t) must run.
   static constexpr bool has_stress_pass = sediment_pressure<float>::enabled || turbulence<2, float>::enabled;
