@@ -104,3 +104,14 @@ if(TWOPHASE_SPH_HAVE_MPI)
                          PASS_REGULAR_EXPRESSION "--dim must be in")
   endif()
 endif()
+
+twophase_sph_add_example(08_lock_exchange lock_exchange)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME example_lock_exchange
+           COMMAND lock_exchange --dx 0.02 --t-end 0.3 --fit-from 0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/example_lock_exchange)
+  set_tests_properties(example_lock_exchange PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE"
+                       PASS_REGULAR_EXPRESSION "Fr = ")
+  add_test(NAME example_lock_exchange_rejects_bad_input COMMAND lock_exchange --alpha-lock 0.9)
+  set_tests_properties(example_lock_exchange_rejects_bad_input PROPERTIES
+                       LABELS "example" PASS_REGULAR_EXPRESSION "--alpha-lock must be in")
+endif()

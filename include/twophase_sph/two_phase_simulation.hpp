@@ -65,6 +65,15 @@ struct two_phase_parameters {
   /// search tests about 1.8× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
   /// agree with 1 to round-off (sums within a cell run in another order) [1]
   int cells_per_support = 1;
+  /// Take the clear-water hydrostatic pressure p_h = ρ_f0 |g| max(z_s − z, 0) (z_s = the scene's
+  /// surface_level) out of the pressure pair sums and apply its gradient exactly (both phases).
+  /// Needed where a small density difference must drive the flow — dilute suspensions, turbidity
+  /// and lock-exchange currents: without it the particle lattice, stiffened by the hydrostatic
+  /// pressure, holds a baroclinic stress of a few % of ρ_f0 g H at rest (operators/two_phase_rates.hpp,
+  /// "Hydrostatic reference"). For flows whose free surface stays near surface_level (tanks,
+  /// columns); not for dam breaks, whose dry bed below surface_level would feel p_h's support.
+  /// Needs gravity along −z (axis Dim − 1) only. [false]
+  bool hydrostatic_reference = false;
 
   void validate() const {
     auto bad = [](const std::string& what) { throw std::invalid_argument("twophase_sph: parameter " + what); };
@@ -187,6 +196,10 @@ class simulation<Dim, Real, Physics, Space, true> {
              Real last_dt)
       : prm_(synced(s, p)), box_(s.box), gravity_(s.gravity + p.body_force), kernel_(p.h_over_dx * s.dx),
         eos_(p.eos), dx_(s.dx), time_(time), step_(step), dt_(last_dt) {
+    if (prm_.hydrostatic_reference) {
+      hydrostatic_level_ = s.surface_level;
+      hydrostatic_gradient_ = -prm_.eos.rho_f0 * s.gravity[Dim - 1];
+    }
     cells_.order_ties_by_id(prm_.order_ties_by_id);
     cells_.cells_per_support(prm_.cells_per_support);
     particles_.assign(state);
@@ -284,6 +297,13 @@ class simulation<Dim, Real, Physics, Space, true> {
   static parameters synced(const scenes::scene<Dim, Real>& s, const parameters& p, bool check_scene = true) {
     if (check_scene) s.validate();
     p.validate();
+    if (p.hydrostatic_reference) {
+      bool vertical = s.gravity[Dim - 1] < Real(0);
+      for (int d = 0; d + 1 < Dim; ++d) vertical = vertical && s.gravity[d] == Real(0);
+      if (!vertical)
+        throw std::invalid_argument("twophase_sph: parameter hydrostatic_reference needs the scene's gravity along -z "
+                                    "only (put other forces in body_force)");
+    }
     parameters q = p;
     q.drag.rho_s = p.rho_s;
     q.drag.rho_f = p.eos.rho_f0;
@@ -344,7 +364,8 @@ class simulation<Dim, Real, Physics, Space, true> {
                                                        flux_type, drag_type, turbulence_type, has_stress_pass>{
                                 particles_.view(), cells_.view(particles_), kernel_, viscosity_type{prm_.viscosity},
                                 diffusion_type{prm_.diffusion}, flux_type{prm_.sediment_flux}, drag_type{prm_.drag},
-                                turb, eos_, operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
+                                turb, eos_, operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor,
+                                                                                          hydrostatic_level_, hydrostatic_gradient_}});
         });
     check_launch("two_phase_rates");
     mark(phase_.rates);
@@ -382,6 +403,7 @@ class simulation<Dim, Real, Physics, Space, true> {
   parameters prm_;
   neighbours::domain<Dim, Real> box_;
   vec<Dim, Real> gravity_;
+  Real hydrostatic_level_ = Real(0), hydrostatic_gradient_ = Real(0);  ///< p_h of hydrostatic_reference (0: off)
   kernel_type kernel_;
   closures::mixture_tait<Real> eos_;
   Real dx_;

@@ -13,6 +13,8 @@
 ///         + g − (γ_a/ρ_s) ν_t,a/(α_f,a Sc) Σ_b V_b ln(α_s,b/α_s,a) ∇_aW_ab
 ///         + 2 Σ_b V_b min[w_b·∇_aW_ab, 0] (u_s,a − u_s,b)
 /// The drag ∓γ(u_f − u_s) is left out of A_f, A_s: the integrator applies it exactly.
+/// With a hydrostatic reference p_h (two_phase_constants, off by default) the pressure sums run
+/// on p − p_h and A_f, A_s gain the exact −∇p_h/ρ_f0, −∇p_h/ρ_s.
 ///
 /// Decisions (documented against the talk, MODEL.md):
 /// - Sign convention: with ∇_aW_ab pointing from a to b, Σ_b V_b (f_b − f_a)∇_aW_ab ≈ ∇f, so the
@@ -38,6 +40,14 @@
 ///   then the stress sum) the friction viscosity of a bed at rest (ν_s at its cap 0.1 m²/s)
 ///   let pressure noise grow 4.5× and the kinetic energy 60× over 80 √(H/g) above a settled bed
 ///   (tests/validation/test_settled_bed.cpp, full); with the pair Laplacian it stays bounded.
+/// - Hydrostatic reference (opt-in, two_phase_parameters::hydrostatic_reference): the symmetric
+///   sum Σ V_b (p_a + p_b)∇W holds the particle lattice with an elastic shear stiffness of the
+///   order of the absolute pressure (the 2 p_a Σ V_b ∇W part, zero only on an undistorted
+///   lattice). Under the hydrostatic ρ_f0 g H a dilute suspension's baroclinic stress
+///   α_s (ρ_s − ρ_f) g H, a few % of it, only strains the lattice elastically: measured, a lock of
+///   α_s 0.02 (g′/g = 3.3 %) at h/dx 1.3 rings back and forth and its front creeps at Fr ≈ 0.02
+///   (examples/08_lock_exchange); with the clear-water hydrostatic part taken out of the sum
+///   (p − p_h, its gradient exact) the same lock slumps at Fr ≈ 0.5.
 /// - Walls: in the sediment stress sums a wall neighbour mirrors particle a (p_s,b = p_s,a,
 ///   α_b = α_a, u_s,b = 0: no-slip), which holds a packed bed up against the wall; walls take
 ///   no part in sediment fluxes.
@@ -73,6 +83,15 @@ struct two_phase_constants {
   vec<Dim, Real> gravity;  ///< gravity plus any body force per unit mass (both phases)
   Real rho_s;              ///< grain density
   Real alpha_floor;        ///< floor of α_s inside logarithms
+  /// Hydrostatic reference p_h(z) = hydrostatic_gradient · max(z_s − z, 0) along axis Dim − 1
+  /// (z_s = hydrostatic_level); 0 = none. With it the pair sum runs on p − p_h and the exact
+  /// −∇p_h/ρ is added analytically (see two_phase_parameters::hydrostatic_reference).
+  Real hydrostatic_level = Real(0);
+  Real hydrostatic_gradient = Real(0);  ///< ρ_f0 |g| (Pa/m), or 0
+  /// p_h at height z.
+  TWOPHASE_SPH_FORCEINLINE Real hydrostatic_pressure(Real z) const {
+    return hydrostatic_level > z ? hydrostatic_gradient * (hydrostatic_level - z) : Real(0);
+  }
 };
 
 template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Flux, class Drag,
@@ -97,7 +116,7 @@ struct two_phase_rates {
     const vec<Dim, Real> w_a = us_a - uf_a;
     const Real q_a = load<fields::density>(v, a);
     const Real alpha_a = load<fields::sediment_fraction>(v, a);
-    const Real p_a = load<fields::pressure>(v, a);
+    const Real p_a = load<fields::pressure>(v, a) - k.hydrostatic_pressure(x_a[Dim - 1]);  // p_h = 0 if none
     const bool fluid_a = load<fields::kind>(v, a) == fluid;
     const Real c_a = eos.sound_speed(q_a, alpha_a);
     const Real rho_f_a = q_a / (Real(1) - alpha_a);
@@ -130,7 +149,7 @@ struct two_phase_rates {
       const Real q_b = q[b], vol_b = m[b] / q_b;
       div += vol_b * dot<Dim, Real>(uf_ab, grad_w);
       if (!fluid_a) return;
-      grad_p += grad_w * (vol_b * (p_a + p[b]));
+      grad_p += grad_w * (vol_b * (p_a + p[b] - k.hydrostatic_pressure(x_a[Dim - 1] - r_ab[Dim - 1])));
       const bool fluid_b = kind[b] == fluid;
       const Real alpha_b = alpha[b];
       const Real rho_f_b = q_b / (Real(1) - alpha_b);
@@ -201,6 +220,10 @@ flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
     ref<fields::sediment_volume_rate>(v, a) = -vol_a * flux;
     vec<Dim, Real> acc_f = k.gravity - grad_p / eos.prm.rho_f0 + visc + stress_f / q_a;
     vec<Dim, Real> acc_s = k.gravity - grad_p * inv_rho_s + stress_s + momentum * Real(2);
+    if (k.hydrostatic_level > x_a[Dim - 1]) {  // −∇p_h/ρ, exact; zero without a reference
+      acc_f[Dim - 1] += k.hydrostatic_gradient / eos.prm.rho_f0;
+      acc_s[Dim - 1] += k.hydrostatic_gradient * inv_rho_s;
+    }
     if constexpr (Turbulence::enabled) {
       const Real gamma = drag.gamma(alpha_a);
       const Real diffusivity = load<fields::turbulent_viscosity>(v, a) / ((Real(1) - alpha_a) * turbulence.schmidt());
