@@ -20,6 +20,8 @@
 // viscosity) is ~60, where viscous drag lowers Fr below the inviscid ½. Upper end: ½ plus the
 // front's measuring error: it is known to ±dx/2 at each end of a 0.8 s window, ±0.025 m/s
 // or ±0.1 in Fr for two points, less for a fitted line; 0.65 leaves that margin above ½.
+// Measured: Fr 0.574 (H/dx 10) and 0.498 (H/dx 20). After ~1.2 s the front slows (Fr ≈ 0.35 over
+// 1.5–3 s at H/dx 20), earlier than the constant-speed slumping of the laboratory: not asserted.
 // Without the hydrostatic reference the same lock creeps at Fr ≈ 0.02–0.04 (the lattice held by
 // the hydrostatic pressure, operators/two_phase_rates.hpp): far below the range.
 // Also: Σ V_s conserved to kVolumeTol = 1e-12 (round-off over ~3·10³ steps, double), and the
