@@ -64,7 +64,12 @@ class two_phase_model {
   static constexpr const char* rates_name = "two_phase_rates";
 
   two_phase_model(const scenes::scene<Dim, Real>& s, const parameters& p)
-      : prm_(synced(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos), context_(closure_context_of(s, p)) {}
+      : prm_(synced(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos), context_(closure_context_of(s, p)) {
+    if (prm_.hydrostatic_reference) {
+      hydrostatic_level_ = s.surface_level;
+      hydrostatic_gradient_ = -prm_.eos.rho_f0 * s.gravity[Dim - 1];
+    }
+  }
 
   /// The particles of scene `s` at t = 0 (mixture EOS density from the scene's pressure or,
   /// when it gives none, the hydrostatic pressure of the mixture of its α_s; id = index in the
@@ -131,7 +136,8 @@ class two_phase_model {
                           p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity},
                           diffusion_type{prm_.diffusion}, flux_type(prm_.sediment_flux, context_, drag), drag,
                           turbulence_type(prm_.turbulence, context_), eos_,
-                          operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor}});
+                          operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor,
+                                                                    hydrostatic_level_, hydrostatic_gradient_}});
   }
 
   void predict(set_type& p, Real dt) const {
@@ -200,6 +206,14 @@ class two_phase_model {
   static parameters synced(const scenes::scene<Dim, Real>& s, const parameters& p, bool check_scene = true) {
     if (check_scene) s.validate();
     p.validate();
+    if (p.hydrostatic_reference) {
+      bool vertical = s.gravity[Dim - 1] < Real(0);
+      for (int d = 0; d + 1 < Dim; ++d) vertical = vertical && s.gravity[d] == Real(0);
+      if (!vertical)
+        throw std::invalid_argument(
+            "twophase_sph: parameter hydrostatic_reference needs the scene's gravity along -z only (put other forces "
+            "in body_force)");
+    }
     if constexpr (requires(const drag_type& d) { d.validate(); }) drag_type(p.drag, closure_context_of(s, p)).validate();
     return p;
   }
@@ -243,6 +257,7 @@ class two_phase_model {
   vec<Dim, Real> gravity_;
   eos_type eos_;
   two_phase_context<Real> context_;  // handed to the closures this model builds
+  Real hydrostatic_level_ = Real(0), hydrostatic_gradient_ = Real(0);  // p_h of hydrostatic_reference (0: off)
 };
 
 template <class Physics>

@@ -43,6 +43,15 @@ struct two_phase_parameters {
   /// search tests about 1.8× (3D) fewer candidates and holds 2^Dim times more cell ranges; results
   /// agree with 1 to round-off (sums within a cell run in another order) [1]
   int cells_per_support = 1;
+  /// Take the clear-water hydrostatic pressure p_h = ρ_f0 |g| max(z_s − z, 0) (z_s = the scene's
+  /// surface_level) out of the pressure pair sums and apply its gradient exactly (both phases).
+  /// Needed where a small density difference must drive the flow — dilute suspensions, turbidity
+  /// and lock-exchange currents: without it the particle lattice, stiffened by the hydrostatic
+  /// pressure, holds a baroclinic stress of a few % of ρ_f0 g H at rest (operators/two_phase_rates.hpp,
+  /// "Hydrostatic reference"). For flows whose free surface stays near surface_level (tanks,
+  /// columns); not for dam breaks, whose dry bed below surface_level would feel p_h's support.
+  /// Needs gravity along −z (axis Dim − 1) only. [false]
+  bool hydrostatic_reference = false;
 
   void validate() const {
     auto bad = [](const std::string& what) { throw std::invalid_argument("twophase_sph: parameter " + what); };
