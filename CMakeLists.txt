@@ -15,12 +15,25 @@ include(GNUInstallDirs)
 option(TWOPHASE_SPH_ENABLE_TESTS "Build the tests (ctest)" OFF)
 option(TWOPHASE_SPH_ENABLE_EXAMPLES "Build the examples" OFF)
 option(TWOPHASE_SPH_ENABLE_BENCHMARKS "Build the benchmark executables" OFF)
+option(TWOPHASE_SPH_BENCHMARK_VARIANTS "Also build the A/B variants of the 3D benchmark (batched, launch bounds, fast math)" OFF)
 option(TWOPHASE_SPH_WERROR "Treat warnings in our own code as errors" OFF)
+option(TWOPHASE_SPH_USE_CCACHE "Compile through ccache when it is found (unless a compiler launcher is set)" ON)
 set(TWOPHASE_SPH_DEVICE_SYSTEM "" CACHE STRING
   "thrust device system for tests, examples and benchmarks: CUDA, OMP or CPP (default: OMP, or CUDA if -DCMAKE_CUDA_ARCHITECTURES is given)")
 set_property(CACHE TWOPHASE_SPH_DEVICE_SYSTEM PROPERTY STRINGS CUDA OMP CPP)
 set(TWOPHASE_SPH_DEPS_DIR "" CACHE PATH
   "Folder made by scripts/stage_deps.sh (Eigen and Catch2 headers) for machines without a package registry")
+
+# ccache: a rebuild after a change recompiles only what the change touched, a clean rebuild of an
+# unchanged tree (another build folder, a fresh clone at the same path) takes seconds.
+find_program(TWOPHASE_SPH_CCACHE ccache)
+if(TWOPHASE_SPH_USE_CCACHE AND TWOPHASE_SPH_CCACHE)
+  foreach(_tps_lang CXX CUDA)
+    if(NOT CMAKE_${_tps_lang}_COMPILER_LAUNCHER)
+      set(CMAKE_${_tps_lang}_COMPILER_LAUNCHER "${TWOPHASE_SPH_CCACHE}")
+    endif()
+  endforeach()
+endif()
 
 if(TWOPHASE_SPH_DEPS_DIR)
   list(PREPEND CMAKE_PREFIX_PATH "${TWOPHASE_SPH_DEPS_DIR}")

@@ -62,33 +62,38 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                        PASS_REGULAR_EXPRESSION "error: --physics must be a list of single_phase, two_phase, two_phase_full, got 'three_phase'")
 endif()
 
-# The same 3D benchmark with batched neighbour visits (8 per thread), for A/B on a GPU.
-add_executable(dam_break_3d_benchmark_batched)
-twophase_sph_target_sources(dam_break_3d_benchmark_batched dam_break_3d/dam_break_3d_benchmark.cpp)
-target_compile_definitions(dam_break_3d_benchmark_batched PRIVATE TWOPHASE_SPH_NEIGHBOUR_BATCH=8)
-target_link_libraries(dam_break_3d_benchmark_batched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
-                      twophase_sph_warnings)
-
-# The same 3D benchmark with the passes launched by the library's own kernel under
-# __launch_bounds__(256, B) (TWOPHASE_SPH_PASS_MIN_BLOCKS, core/particle_selection.hpp): B = 3 and
-# 4 resident blocks per SM, i.e. at most 80 and 64 registers per thread, for A/B on a GPU.
-foreach(_blocks 3 4)
-  add_executable(dam_break_3d_benchmark_lb${_blocks})
-  twophase_sph_target_sources(dam_break_3d_benchmark_lb${_blocks} dam_break_3d/dam_break_3d_benchmark.cpp)
-  target_compile_definitions(dam_break_3d_benchmark_lb${_blocks} PRIVATE TWOPHASE_SPH_PASS_MIN_BLOCKS=${_blocks})
-  target_link_libraries(dam_break_3d_benchmark_lb${_blocks} PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+# A/B builds of the 3D benchmark (benchmarks/NOTES.md): the same source compiled with other
+# neighbour-loop settings, for comparisons on a GPU. Off by default: four more heavy translation
+# units that no test needs; `scripts/gpu.sh prebuild profile` (preset cuda-sm90-variants) turns them on.
+if(TWOPHASE_SPH_BENCHMARK_VARIANTS)
+  # The same 3D benchmark with batched neighbour visits (8 per thread), for A/B on a GPU.
+  add_executable(dam_break_3d_benchmark_batched)
+  twophase_sph_target_sources(dam_break_3d_benchmark_batched dam_break_3d/dam_break_3d_benchmark.cpp)
+  target_compile_definitions(dam_break_3d_benchmark_batched PRIVATE TWOPHASE_SPH_NEIGHBOUR_BATCH=8)
+  target_link_libraries(dam_break_3d_benchmark_batched PRIVATE twophase_sph::twophase_sph twophase_sph::backend
                         twophase_sph_warnings)
-endforeach()
 
-# The same 3D benchmark compiled with nvcc's --use_fast_math (approximate division, square root
-# and transcendentals, denormals flushed to zero) on the device: an A/B bound on what the IEEE
-# arithmetic of the pair loops costs (benchmarks/NOTES.md). CUDA builds only.
-if(TWOPHASE_SPH_BACKEND STREQUAL "CUDA")
-  add_executable(dam_break_3d_benchmark_fastmath)
-  twophase_sph_target_sources(dam_break_3d_benchmark_fastmath dam_break_3d/dam_break_3d_benchmark.cpp)
-  target_compile_options(dam_break_3d_benchmark_fastmath PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
-  target_link_libraries(dam_break_3d_benchmark_fastmath PRIVATE twophase_sph::twophase_sph twophase_sph::backend
-                        twophase_sph_warnings)
+  # The same 3D benchmark with the passes launched by the library's own kernel under
+  # __launch_bounds__(256, B) (TWOPHASE_SPH_PASS_MIN_BLOCKS, core/particle_selection.hpp): B = 3 and
+  # 4 resident blocks per SM, i.e. at most 80 and 64 registers per thread, for A/B on a GPU.
+  foreach(_blocks 3 4)
+    add_executable(dam_break_3d_benchmark_lb${_blocks})
+    twophase_sph_target_sources(dam_break_3d_benchmark_lb${_blocks} dam_break_3d/dam_break_3d_benchmark.cpp)
+    target_compile_definitions(dam_break_3d_benchmark_lb${_blocks} PRIVATE TWOPHASE_SPH_PASS_MIN_BLOCKS=${_blocks})
+    target_link_libraries(dam_break_3d_benchmark_lb${_blocks} PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+                          twophase_sph_warnings)
+  endforeach()
+
+  # The same 3D benchmark compiled with nvcc's --use_fast_math (approximate division, square root
+  # and transcendentals, denormals flushed to zero) on the device: an A/B bound on what the IEEE
+  # arithmetic of the pair loops costs (benchmarks/NOTES.md). CUDA builds only.
+  if(TWOPHASE_SPH_BACKEND STREQUAL "CUDA")
+    add_executable(dam_break_3d_benchmark_fastmath)
+    twophase_sph_target_sources(dam_break_3d_benchmark_fastmath dam_break_3d/dam_break_3d_benchmark.cpp)
+    target_compile_options(dam_break_3d_benchmark_fastmath PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
+    target_link_libraries(dam_break_3d_benchmark_fastmath PRIVATE twophase_sph::twophase_sph twophase_sph::backend
+                          twophase_sph_warnings)
+  endif()
 endif()
 
 # Measured ceilings (stream, cached gather, FP32 multiply-add) that benchmarks/roofline/roofline.py reads.
