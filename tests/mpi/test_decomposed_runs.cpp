@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+namespace test_decomposed_runs {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -320,3 +322,5 @@ TEST_CASE("a blow-up on one rank stops every rank with a diagnostic", "[mpi][gua
   CHECK(stopped);
   CHECK(what.find("run stopped at step") != std::string::npos);
 }
+
+}  // namespace test_decomposed_runs

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+namespace test_distributed_output {  // a test group compiles its sources as one unit
+
 #if __has_include(<hdf5.h>)
 
 namespace tps = twophase_sph;
@@ -85,3 +87,5 @@ TEST_CASE("a decomposed run writes one XDMF over per-rank HDF5 files", "[mpi][io
 }
 
 #endif
+
+}  // namespace test_distributed_output

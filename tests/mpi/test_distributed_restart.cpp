@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+namespace test_distributed_restart {  // a test group compiles its sources as one unit
+
 #if __has_include(<hdf5.h>)
 
 namespace tps = twophase_sph;
@@ -111,3 +113,5 @@ TEST_CASE("an incomplete checkpoint set is refused", "[mpi][restart]") {
 }
 
 #endif
+
+}  // namespace test_distributed_restart

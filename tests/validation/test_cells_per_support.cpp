@@ -23,6 +23,8 @@
 #include <cmath>
 #include <vector>
 
+namespace test_cells_per_support {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 namespace c = twophase_sph::closures;
@@ -99,3 +101,5 @@ TEST_CASE("two cells per support radius give the particles of one: two-phase san
             1e-9 * 0.01 / one.last_dt());
   });
 }
+
+}  // namespace test_cells_per_support

@@ -24,6 +24,8 @@
 #include <cmath>
 #include <vector>
 
+namespace test_dam_break_2d {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 
 namespace {
@@ -101,3 +103,5 @@ TEST_CASE("2D dam break with the symplectic integrator, SPS and Molteni δ-SPH",
     CHECK(std::abs(speed - speed_exp) <= kSpeedTol * speed_exp);
   }
 }
+
+}  // namespace test_dam_break_2d

@@ -10,6 +10,8 @@
 #include <limits>
 #include <string>
 
+namespace test_guards {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -120,3 +122,5 @@ TEST_CASE("a user-fixed time step is used as given", "[validation][time_step]") 
   CHECK(adaptive.last_dt() <= 0.2 * h / 25 * (1 + 1e-12));
   CHECK(adaptive.last_dt() > 0.1 * h / 25);
 }
+
+}  // namespace test_guards

@@ -22,6 +22,8 @@
 #include <cmath>
 #include <vector>
 
+namespace test_hydrostatic {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -97,3 +99,5 @@ void hydrostatic(double t_end, double H, int layers_per_h) {
 TEST_CASE("hydrostatic tank 2D (3 s)", "[validation][hydrostatic]") { hydrostatic<2>(3.0, 0.5, 20); }
 TEST_CASE("hydrostatic tank 2D, 20 s", "[validation][hydrostatic][full]") { hydrostatic<2>(20.0, 0.5, 30); }
 TEST_CASE("hydrostatic tank 3D, 20 s", "[validation][hydrostatic][full]") { hydrostatic<3>(20.0, 0.3, 12); }
+
+}  // namespace test_hydrostatic

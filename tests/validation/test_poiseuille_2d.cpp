@@ -20,6 +20,8 @@
 #include <cmath>
 #include <vector>
 
+namespace test_poiseuille_2d {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -75,3 +77,5 @@ TEST_CASE("2D Poiseuille flow from rest against the series solution", "[validati
     CHECK(worst <= kProfileTol * u_max);
   }
 }
+
+}  // namespace test_poiseuille_2d

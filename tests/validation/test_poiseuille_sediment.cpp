@@ -21,6 +21,8 @@
 #include <cstdio>
 #include <vector>
 
+namespace test_poiseuille_sediment {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -96,3 +98,5 @@ TEST_CASE("Poiseuille flow with neutrally buoyant sediment against the series so
 TEST_CASE("Poiseuille flow with neutrally buoyant sediment, to steady state", "[validation][two_phase][poiseuille][full]") {
   poiseuille_with_sediment({0.05, 0.2, 1.0});
 }
+
+}  // namespace test_poiseuille_sediment

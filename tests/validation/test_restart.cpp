@@ -88,6 +88,8 @@ TEST_CASE("device system and host system give the same particles", "[validation]
 
 #include <filesystem>
 
+namespace test_restart {  // a test group compiles its sources as one unit
+
 TEST_CASE("a run restarted from its checkpoint file equals the uninterrupted run", "[validation][restart][hdf5]") {
   const auto scene = small_dam_break();
   const std::string config = "single_phase<shepard>/2D/double";
@@ -122,3 +124,5 @@ TEST_CASE("a run restarted from its checkpoint file equals the uninterrupted run
   std::filesystem::remove_all(dir);
 }
 #endif
+
+}  // namespace test_restart

@@ -20,6 +20,8 @@
 #include <cmath>
 #include <cstdio>
 
+namespace test_sedimentation_column {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 
 namespace {
@@ -69,3 +71,5 @@ TEST_CASE("dense sedimentation (Pham Van Bang et al. 2008), dx = 2 mm", "[valida
 TEST_CASE("dense sedimentation (Pham Van Bang et al. 2008), dx = 1 mm", "[validation][two_phase][sedimentation][full]") {
   sedimentation(1e-3);
 }
+
+}  // namespace test_sedimentation_column

@@ -28,6 +28,8 @@
 #include <cstdio>
 #include <vector>
 
+namespace test_settled_bed {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -139,3 +141,5 @@ TEST_CASE("a settled sediment bed under still water stays put", "[validation][tw
 TEST_CASE("a settled sediment bed under still water stays put, long run", "[validation][two_phase][bed][full]") {
   settled_bed(80);
 }
+
+}  // namespace test_settled_bed

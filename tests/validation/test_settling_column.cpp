@@ -36,6 +36,8 @@
 #include <cstdio>
 #include <vector>
 
+namespace test_settling_column {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 using tps::testing::settling_form;
@@ -143,3 +145,5 @@ TEST_CASE("settling column: convergence over three resolutions", "[validation][t
       CHECK(order >= kMinOrder);
     }
 }
+
+}  // namespace test_settling_column

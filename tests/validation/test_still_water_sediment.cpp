@@ -27,6 +27,8 @@
 #include <map>
 #include <vector>
 
+namespace test_still_water_sediment {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -106,3 +108,5 @@ TEST_CASE("still water with a linear neutrally buoyant sediment profile", "[vali
   still_water<tps::two_phase<>>(0.4, 0.0);
   still_water<tps::two_phase<tps::density_filter<tps::filters::none>>>(0.4, 0.0);
 }
+
+}  // namespace test_still_water_sediment

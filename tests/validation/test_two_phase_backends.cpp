@@ -16,6 +16,8 @@
 #include <cmath>
 #include <vector>
 
+namespace test_two_phase_backends {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 namespace c = twophase_sph::closures;
@@ -56,3 +58,5 @@ TEST_CASE("two-phase: device system and host system give the same particles", "[
   CHECK_THAT(od.sediment_volume, tps_test::WithinRel(oh.sediment_volume, 1e-13));
   CHECK(od.alpha_max < 0.58);  // the contact pressure keeps the block below maximum packing
 }
+
+}  // namespace test_two_phase_backends

@@ -7,6 +7,8 @@
 
 #include <twophase_sph/closures/sediment/hindered_settling.hpp>
 
+namespace test_hindered_settling {  // a test group compiles its sources as one unit
+
 namespace c = twophase_sph::closures;
 
 TEST_CASE("hindered drag gives the hindered terminal slip", "[closures][drag]") {
@@ -33,3 +35,5 @@ TEST_CASE("settling velocity formulas reproduce the reference table", "[closures
   CHECK_THROWS_AS(c::settling_velocity_cheng(-1, 2650), std::invalid_argument);
   CHECK_THROWS_AS(c::settling_velocity_zhang(1e-4, 900), std::invalid_argument);
 }
+
+}  // namespace test_hindered_settling

@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+namespace test_mixture_eos {  // a test group compiles its sources as one unit
+
 namespace c = twophase_sph::closures;
 
 TEST_CASE("mixture EOS reduces to Tait without sediment and is continuous", "[closures][eos]") {
@@ -29,3 +31,5 @@ TEST_CASE("mixture EOS reduces to Tait without sediment and is continuous", "[cl
   for (double a = 0.1; a <= 0.6; a += 0.1)
     CHECK_THAT(mix.pressure((1 - a) * 1000 * (1 + eps), a), tps_test::WithinRel(tait.pressure(1000 * (1 + eps)), 10 * eps));
 }
+
+}  // namespace test_mixture_eos

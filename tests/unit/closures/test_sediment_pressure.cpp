@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+namespace test_sediment_pressure {  // a test group compiles its sources as one unit
+
 namespace c = twophase_sph::closures;
 
 TEST_CASE("contact pressure: zero below onset, continuous, increasing", "[closures][sediment_pressure]") {
@@ -41,3 +43,5 @@ TEST_CASE("collision term and friction viscosity", "[closures][sediment_pressure
   CHECK(p.viscosity(100.0, 0.0) == p.prm.nu_max);
   CHECK(p.viscosity(1e-9, 0.0) == 0.5 * 1e-9 / (2650 * 1e-4));
 }
+
+}  // namespace test_sediment_pressure

@@ -19,6 +19,8 @@
 #include <limits>
 #include <stdexcept>
 
+namespace test_settling_characteristics {  // a test group compiles its sources as one unit
+
 namespace st = twophase_sph::testing;
 using st::settling_form;
 
@@ -236,3 +238,5 @@ TEST_CASE("settling_fraction refuses times past breaking or bed contact", "[clos
   CHECK_THROWS_AS(st::settling_fraction(settling_form::A, 0.5, -0.01, 0.1), std::domain_error);
   CHECK_THROWS_AS(st::settling_fraction(settling_form::A, 0.5, 0.1, 1.2), std::invalid_argument);
 }
+
+}  // namespace test_settling_characteristics

@@ -7,6 +7,8 @@
 
 #include <type_traits>
 
+namespace test_options {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace k = twophase_sph::kernels;
 namespace nb = twophase_sph::neighbours;
@@ -37,3 +39,5 @@ TEST_CASE("option machinery", "[core][options]") {
   STATIC_REQUIRE(std::is_same_v<tps::option_value_t<tps::cell_order_key, void>, void>);
   STATIC_REQUIRE(tps::check_options<tps::option_keys<tps::kernel_key>, tps::kernel<k::wendland_c4>>());
 }
+
+}  // namespace test_options

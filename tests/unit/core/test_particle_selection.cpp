@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <vector>
 
+namespace test_particle_selection {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 
 namespace {
@@ -78,3 +80,5 @@ TEST_CASE("the parts of a selection cover it exactly and in order", "[core][part
     }
   }
 }
+
+}  // namespace test_particle_selection

@@ -10,6 +10,8 @@
 
 #include <type_traits>
 
+namespace test_particle_set {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -99,3 +101,5 @@ TEST_CASE("field lists merge without duplicates", "[core][fields]") {
   STATIC_REQUIRE(tps::extent_v<f::velocity, 3> == 3);
   STATIC_REQUIRE(tps::extent_v<f::kind, 3> == 1);
 }
+
+}  // namespace test_particle_set

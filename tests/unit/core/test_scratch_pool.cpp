@@ -14,6 +14,8 @@
 #include <set>
 #include <vector>
 
+namespace test_scratch_pool {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 
 TEST_CASE("scratch_pool reuses freed blocks and never hands out a block twice", "[core][scratch_pool]") {
@@ -68,3 +70,5 @@ TEST_CASE("thrust through a scratch_pool gives the same sort and sum", "[core][s
   }
   CHECK(pool.bytes() > 0);  // the sort took its scratch from the pool
 }
+
+}  // namespace test_scratch_pool

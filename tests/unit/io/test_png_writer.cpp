@@ -19,6 +19,8 @@
 #include <system_error>
 #include <vector>
 
+namespace test_png_writer {  // a test group compiles its sources as one unit
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -377,3 +379,5 @@ TEST_CASE("scatter_plot: renders markers, frame and colour bar", "[io][plot]") {
     const image flat = twophase_sph::io::scatter_plot(c1, c1, c1, {});
     CHECK(flat.width() == 900);
 }
+
+}  // namespace test_png_writer

@@ -4,6 +4,8 @@
 
 #include <twophase_sph/kernels/cubic_spline.hpp>
 
+namespace test_cubic_spline {  // a test group compiles its sources as one unit
+
 namespace {
 constexpr double pi = tps_test::kPi;
 // W(q) h^Dim / σ' as monomials in q = r/h (coefficients from exact rational expansion)
@@ -25,3 +27,5 @@ TEST_CASE("cubic_spline on the device system equals the host", "[kernels][cubic_
   tps_test::check_kernel_device<twophase_sph::kernels::cubic_spline, 2, double>();
   tps_test::check_kernel_device<twophase_sph::kernels::cubic_spline, 3, double>();
 }
+
+}  // namespace test_cubic_spline

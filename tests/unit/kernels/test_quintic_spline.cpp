@@ -4,6 +4,8 @@
 
 #include <twophase_sph/kernels/quintic_spline.hpp>
 
+namespace test_quintic_spline {  // a test group compiles its sources as one unit
+
 namespace {
 constexpr double pi = tps_test::kPi;
 // W(q) h^Dim / σ' as monomials in q = r/h (coefficients from exact rational expansion)
@@ -30,3 +32,5 @@ TEST_CASE("quintic_spline on the device system equals the host", "[kernels][quin
   tps_test::check_kernel_device<twophase_sph::kernels::quintic_spline, 2, double>();
   tps_test::check_kernel_device<twophase_sph::kernels::quintic_spline, 3, double>();
 }
+
+}  // namespace test_quintic_spline

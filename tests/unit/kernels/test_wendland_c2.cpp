@@ -4,6 +4,8 @@
 
 #include <twophase_sph/kernels/wendland_c2.hpp>
 
+namespace test_wendland_c2 {  // a test group compiles its sources as one unit
+
 namespace {
 constexpr double pi = tps_test::kPi;
 // W(q) h^Dim / σ' as monomials in q = r/h (coefficients from exact rational expansion)
@@ -27,3 +29,5 @@ TEST_CASE("wendland_c2 on the device system equals the host", "[kernels][wendlan
   tps_test::check_kernel_device<twophase_sph::kernels::wendland_c2, 2, double>();
   tps_test::check_kernel_device<twophase_sph::kernels::wendland_c2, 3, double>();
 }
+
+}  // namespace test_wendland_c2

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+namespace test_slab_decomposition {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 using split = tps::mpi::slab_decomposition<2, double>;
 
@@ -73,3 +75,5 @@ TEST_CASE("a split refuses more ranks than columns and a bad axis", "[unit][mpi]
   CHECK(message_of([] { split::uniform(box(1.0, 0.1), 0.1, 2, 2); }).find("decomposition axis 2") != std::string::npos);
   CHECK(message_of([] { split::uniform(box(1.0, 0.1), 0.1, 0, 0); }).find("at least 1") != std::string::npos);
 }
+
+}  // namespace test_slab_decomposition

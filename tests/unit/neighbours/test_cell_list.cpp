@@ -23,6 +23,8 @@
 #include <utility>
 #include <vector>
 
+namespace test_cell_list {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace nb = twophase_sph::neighbours;
 
@@ -561,3 +563,5 @@ TEST_CASE("periodic wrap moves particles into the box", "[neighbours][domain]") 
   CHECK(edge[2] == 2.0);
   CHECK(box.contains(box.wrap(tps::vec<3, double>(-1e-17, 0.5, 2.5))));
 }
+
+}  // namespace test_cell_list

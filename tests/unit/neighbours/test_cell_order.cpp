@@ -10,6 +10,8 @@
 #include <set>
 #include <vector>
 
+namespace test_cell_order {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace nb = twophase_sph::neighbours;
 
@@ -76,3 +78,5 @@ TEST_CASE("cell keys on the device system equal the host", "[neighbours][cell_or
     CHECK(dl[i] == l(i));
   }
 }
+
+}  // namespace test_cell_order

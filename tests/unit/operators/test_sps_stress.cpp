@@ -19,6 +19,8 @@
 
 #include <cmath>
 
+namespace test_sps_stress {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -79,3 +81,5 @@ TEST_CASE("SPS stress of a uniform shear", "[operators][sps]") {
   CHECK(checked > 100);
   CHECK_THAT(g_xz, tps_test::WithinRel(gamma, 0.05));  // the lattice first moment is within a few % of I
 }
+
+}  // namespace test_sps_stress

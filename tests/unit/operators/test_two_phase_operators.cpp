@@ -22,6 +22,8 @@
 #include <cmath>
 #include <vector>
 
+namespace test_two_phase_operators {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
@@ -232,3 +234,5 @@ TEST_CASE("exact drag update: a uniform suspension reaches the hindered terminal
   // the drag exchanges momentum: the mixture momentum (zero net force here) stays zero
   CHECK(std::abs(q * uf + alpha * rho_s * us) <= kRoundoff * alpha * rho_s * terminal);
 }
+
+}  // namespace test_two_phase_operators

@@ -8,6 +8,8 @@
 
 #include <type_traits>
 
+namespace test_single_phase {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace c = twophase_sph::closures;
 
@@ -45,3 +47,5 @@ TEST_CASE("unselected policies store nothing", "[physics][memory]") {
   STATIC_REQUIRE_FALSE(tps::has_field_v<tps::fields::sps_stress, base::field_types>);
   STATIC_REQUIRE_FALSE(tps::has_field_v<tps::fields::wall_normal, base::field_types>);
 }
+
+}  // namespace test_single_phase
