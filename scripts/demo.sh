@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Builds the examples on the host backend (OpenMP) and runs the demo: a two-phase sand dump
-# (a block of sand-water mixture released under the surface of a tank, embedded default scene,
-# ~10 k particles, about two minutes on 2 cores).
+# Builds the examples on the host backend (OpenMP; CMake preset demo) and runs the demo: a
+# two-phase sand dump (a block of sand-water mixture released under the surface of a tank,
+# embedded default scene, ~10 k particles, about two minutes on 2 cores).
 # Results go to results/sand_dump_2d/: cloud.csv, frame_*.png (pictures), cloud.png, summary.json,
 # and with HDF5 sand_dump.xdmf (+ .h5 files) for ParaView.
 #   scripts/demo.sh [sand_dump_2d arguments, e.g. --dx 0.01 --t-end 1.0 --grain-size 0.0005]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-cmake -S . -B build/demo -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=OMP -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON >/dev/null
-cmake --build build/demo -j"$(nproc)" --target sand_dump_2d dam_break_2d
+[ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null && export CMAKE_GENERATOR=Ninja
+cmake --preset demo >/dev/null
+cmake --build --preset demo -j"$(nproc)"
 # ~10 k particles: two threads help; passive waits keep idle threads off the cores.
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 build/demo/examples/sand_dump_2d --out results/sand_dump_2d "$@"

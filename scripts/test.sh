@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Builds and runs every test on the host backend (OpenMP): unit tests (1, 2, 4 threads),
-# compile-fail tests, header self-containment, install-and-consume, example and benchmark smoke runs.
-#   scripts/test.sh [BUILD_DIR]   (default build/test-omp)
+# Builds and runs the tests on the host backend (OpenMP), CMake preset host-omp: unit tests (1, 2
+# and 4 threads), validations (CI label; the long versions are `ctest --preset host-omp-full`),
+# compile-fail tests, header self-containment and include layers, install-and-consume, example and
+# benchmark smoke runs.
+#   scripts/test.sh [BUILD_DIR]   (default build/test-omp, the preset's folder)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 build=${1:-build/test-omp}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTWOPHASE_SPH_DEVICE_SYSTEM=OMP -DTWOPHASE_SPH_WERROR=ON \
-  -DTWOPHASE_SPH_ENABLE_TESTS=ON -DTWOPHASE_SPH_ENABLE_EXAMPLES=ON -DTWOPHASE_SPH_ENABLE_BENCHMARKS=ON
+# Ninja builds in parallel across targets; the presets leave the generator to CMAKE_GENERATOR.
+[ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null && export CMAKE_GENERATOR=Ninja
+cmake --preset host-omp -B "$build"
 cmake --build "$build" -j"$(nproc)"
-ctest --test-dir "$build" -j"$(nproc)" --output-on-failure -LE full
+ctest --preset host-omp --test-dir "$build" -j"$(nproc)"

@@ -8,7 +8,7 @@
 # selection of the particles, the closures in its type, registers, stack, spill stores and loads).
 # KERNEL_RESOURCES_FLAGS adds compiler flags (e.g. -DTWOPHASE_SPH_PASS_MIN_BLOCKS=4 for a variant).
 # Spills inside the neighbour loop become local-memory traffic per pair: read this next to the
-# Nsight Compute profile (scripts/gpu_profile.sh).
+# Nsight Compute profile (scripts/gpu.sh profile).
 set -eu  # no pipefail: head and grep -m1 end their pipes early on purpose
 build=$1 target=$2 source=${3:-$2}
 . "$(dirname "$0")/pass_kernels.sh"

@@ -26,7 +26,7 @@ What a pair loop costs, counted from the code (operators/*.hpp, closures/*.hpp, 
       (6 components of b, 24 B): about 260 flops, 85 B; and a stress pass (velocity gradients of
       both phases: 2 x 9 products and sums, ~60 flops; loads u_f, u_s, m, q: 32 B).
 These are estimates from reading the code, not instruction counts: Nsight Compute's executed
-instruction counts (scripts/gpu_profile.sh) replace them once measured.
+instruction counts (scripts/gpu.sh profile) replace them once measured.
 
 What each row reports:
   pair GFLOP/s   (checked x 12 + real x pair flops [+ stress pass]) per second of the rates phase
