@@ -131,6 +131,12 @@ if(TARGET twophase_sph_mpi)
   target_link_libraries(headers_self_contained PRIVATE twophase_sph_mpi)
 endif()
 
+# --- include layers: no header of include/twophase_sph includes a higher layer ----------------
+# (the layer order is written once, in check_include_layers.cmake)
+add_test(NAME include_layers
+         COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/check_include_layers.cmake)
+set_tests_properties(include_layers PROPERTIES LABELS "guard" PASS_REGULAR_EXPRESSION "check_include_layers: ok")
+
 # --- HDF5 snapshots, XDMF and checkpoints (read back with h5py and, if present, ParaView) ------
 include(io_hdf5.cmake)
 

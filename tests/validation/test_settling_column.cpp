@@ -21,6 +21,12 @@
 //   below a quarter of this bound at the resolutions run (see the printed table).
 // - Form discrimination: at the finest resolution run, the error against form C must be smaller
 //   than the deviation of form A and of form B from form C (the model must tell them apart).
+// - Resolutions: the CI label runs dx = 0.02 and 0.01 m, `full` dx = 0.01, 0.005 and 0.0025 m.
+//   Each halving of dx costs 8× (4× the particles, 2× the steps: Δt ∝ dx): the former CI pair
+//   (0.01, 0.005) took ~550 s on one core, 8/9 of it at 0.005. The CI pair asserts the same physics (L1 within
+//   the first-order bound kL1Tol(dx) of ITS dx, error falling from coarse to fine, form C told apart
+//   from A and B at the finer dx, sediment volume conserved) at 1/8 of the cost, and `full` asserts
+//   it again for the pairs (0.01, 0.005) and (0.005, 0.0025), with the observed order.
 // - Convergence ([full], three resolutions): observed order between successive resolutions
 //   ≥ kMinOrder = 0.5 (first-order upwind, reduced near the free surface and by the pressure
 //   noise; a non-converging scheme gives ≈ 0).
@@ -115,20 +121,26 @@ double form_gap(settling_form other, double tau) {
   }
   return s * 1.25 / n / (kAlpha0 / 2);
 }
-}  // namespace
 
-TEST_CASE("settling column follows the Kynch form C, two resolutions", "[validation][two_phase][settling]") {
-  const std::vector<double> taus = {0.1, 0.2};
-  const auto coarse = settle(0.01, taus), fine = settle(0.005, taus);
+/// The two-resolution assertions: both within their bound, the finer closer to form C than the
+/// coarser, and the finer nearer to form C than to the other two transport laws.
+void check_two_resolutions(const settling_result& coarse, const settling_result& fine,
+                           const std::vector<double>& taus) {
   check_common(coarse);
   check_common(fine);
   for (std::size_t k = 0; k < taus.size(); ++k) {
+    INFO("dx " << coarse.dx << " -> " << fine.dx << ", tau " << taus[k] << ": gap A-C "
+               << form_gap(settling_form::A, taus[k]) << ", B-C " << form_gap(settling_form::B, taus[k]));
     CHECK(fine.l1_c[k] < coarse.l1_c[k]);  // converging
-    INFO("tau " << taus[k] << ": gap A-C " << form_gap(settling_form::A, taus[k]) << ", B-C "
-                << form_gap(settling_form::B, taus[k]));
     CHECK(fine.l1_c[k] < fine.l1_a[k]);
     CHECK(fine.l1_c[k] < fine.l1_b[k]);
   }
+}
+}  // namespace
+
+TEST_CASE("settling column follows the Kynch form C, dx 0.02 and 0.01 m", "[validation][two_phase][settling]") {
+  const std::vector<double> taus = {0.1, 0.2};
+  check_two_resolutions(settle(0.02, taus), settle(0.01, taus), taus);
   std::printf("exact-form gaps at tau 0.2: A-C %.4f, B-C %.4f\n", form_gap(settling_form::A, 0.2),
               form_gap(settling_form::B, 0.2));
 }
@@ -137,7 +149,7 @@ TEST_CASE("settling column: convergence over three resolutions", "[validation][t
   const std::vector<double> taus = {0.1, 0.2};
   std::vector<settling_result> runs;
   for (double dx : {0.01, 0.005, 0.0025}) runs.push_back(settle(dx, taus));
-  for (const auto& r : runs) check_common(r);
+  for (std::size_t i = 0; i + 1 < runs.size(); ++i) check_two_resolutions(runs[i], runs[i + 1], taus);
   for (std::size_t k = 0; k < taus.size(); ++k)
     for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
       const double order = std::log(runs[i].l1_c[k] / runs[i + 1].l1_c[k]) / std::log(runs[i].dx / runs[i + 1].dx);
