@@ -6,9 +6,10 @@
 # folders of one layer are independent of each other (none includes another of its layer), so
 # each can be read, tested and changed without the others above it.
 #   0 core         particle storage, fields, vectors, options, execution policies (+ the generated config.hpp)
-#   1 kernels neighbours closures integrators boundaries io
+#   1 kernels neighbours closures integrators boundaries io reference
 #                  the building blocks: smoothing kernels, the cell list, the physical closures,
-#                  time integrators, wall treatment, file output; each needs only core
+#                  time integrators, wall treatment, file output, and the reference solutions and
+#                  measured-data readers that results are compared with; each needs only core
 #   2 operators physics scenes
 #                  pair operators (kernels of the building blocks combined), physics policy sets,
 #                  initial particle layouts
@@ -19,7 +20,7 @@ cmake_minimum_required(VERSION 3.25)  # script mode: the policies of this CMake 
 
 set(_layers               # one entry per layer, its folders separated by |
   "core"
-  "kernels|neighbours|closures|integrators|boundaries|io"
+  "kernels|neighbours|closures|integrators|boundaries|io|reference"
   "operators|physics|scenes"
   "root"
   "cases|mpi")

@@ -4,7 +4,7 @@
 //
 // Cases (--cases, comma-separated):
 //   settling     two-phase settling column (α_s0 0.2, ω_s 0.1 m/s) to τ = 0.2; relative L1 of α_s
-//                against the exact Kynch form-C solution (tests/support/settling_characteristics.hpp)
+//                against the exact Kynch form-C solution (twophase_sph/reference/settling_characteristics.hpp)
 //   poiseuille   single-phase plane Poiseuille flow from rest (L = 1 mm) to t = 0.2 s; max |u − u_series|
 //                over the centre-line speed
 //   hydrostatic  single-phase water at rest in a 2-D tank (H = 0.2 m) for 1 s; max over height bins
@@ -23,12 +23,13 @@
 //                  two-phase model has one integrator, the predictor-corrector with exact drag)
 //   --out F        CSV file [accuracy_benchmark.csv]
 // Plot: benchmarks/accuracy/plot_accuracy.py F (error against wall time per case, Pareto front).
-#include "../../tests/support/settling_characteristics.hpp"
-#include "../../tests/validation/validation_support.hpp"
 #include "../support/key_value_arguments.hpp"
 
 #include <twophase_sph/kernels/quintic_spline.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
+#include <twophase_sph/reference/measured_data.hpp>
+#include <twophase_sph/reference/poiseuille_series.hpp>
+#include <twophase_sph/reference/settling_characteristics.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
@@ -94,7 +95,7 @@ outcome settling(const setting& s) {
       const double z = h.template component<f::position>(1)[i];
       const double vol = double(h.template component<f::mass>()[i]) / double(h.template component<f::density>()[i]);
       err += vol * std::abs(double(h.template component<f::sediment_fraction>()[i]) -
-                            tps::testing::settling_fraction(tps::testing::settling_form::C, z / 0.4, tau, 0.2));
+                            tps::reference::settling_fraction(tps::reference::settling_form::C, z / 0.4, tau, 0.2));
     }
     o.error = err / (width * 0.2 * 0.4 / 2);
     o.metric = "relative L1 of alpha_s vs Kynch form C at tau 0.2";
@@ -102,16 +103,6 @@ outcome settling(const setting& s) {
   };
   if (s.filter_period > 0) return run(tps::two_phase<tps::kernel<Kernel>>{});
   return run(tps::two_phase<tps::kernel<Kernel>, tps::density_filter<tps::filters::none>>{});
-}
-
-double poiseuille_series(double z, double t, double L, double nu, double F) {
-  const double pi = 3.14159265358979323846;
-  double u = F / (2 * nu) * z * (L - z);
-  for (int n = 0; n < 200; ++n) {
-    const double k = 2 * n + 1;
-    u -= 4 * F * L * L / (nu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / L) * std::exp(-k * k * pi * pi * nu * t / (L * L));
-  }
-  return u;
 }
 
 template <class Real, template <int, class> class Kernel, class Integrator>
@@ -136,7 +127,7 @@ outcome poiseuille(const setting& s) {
   for (int i = 0; i < h.size(); ++i) {
     if (h.template component<f::kind>()[i] != 0) continue;
     const double z = h.template component<f::position>(1)[i], u = h.template component<f::velocity>(0)[i];
-    o.error = std::max(o.error, std::abs(u - poiseuille_series(z, double(sim.time()), L, nu, F)) / u_max);
+    o.error = std::max(o.error, std::abs(u - tps::reference::poiseuille_velocity(z, double(sim.time()), L, nu, F)) / u_max);
   }
   o.metric = "max |u - series| / u_max at t 0.2 s";
   return o;
@@ -189,12 +180,14 @@ outcome hydrostatic(const setting& s) {
 /// tests/validation/test_dam_break_2d.cpp.
 double martin_moyce_front_speed() {
   std::vector<double> T, Z;
-  for (const auto& r : tps_test::read_data_csv("martin_moyce_1952_surge_front.csv"))
+  const std::string data = tps::reference::data_folder(TWOPHASE_SPH_TEST_DATA_DIR);
+  const std::string table = data + "/martin_moyce_1952_surge_front.csv";
+  for (const auto& r : tps::reference::read_csv_rows(table))
     if (r.size() > 4 && r[0] == "mm1952_table2_n2_2_a2.25in") T.push_back(std::stod(r[3])), Z.push_back(std::stod(r[4]));
   if (T.size() != 15)
     throw std::runtime_error("martin_moyce_1952_surge_front.csv: expected the 15 rows of Table 2, found " +
                              std::to_string(T.size()) + " (set TWOPHASE_SPH_TEST_DATA to the tests/data folder)");
-  return tps_test::fit_line(T, Z, 1.1, 2.9).first;
+  return tps::reference::fit_line(T, Z, 1.1, 2.9).first;
 }
 
 template <class Real, template <int, class> class Kernel, class Integrator>
@@ -223,7 +216,7 @@ outcome dam_break(const setting& s) {
     });
   });
   o.steps = sim.step_count();
-  o.error = std::abs(tps_test::fit_line(T, Z, 1.1, 2.9).first - speed_exp) / speed_exp;
+  o.error = std::abs(tps::reference::fit_line(T, Z, 1.1, 2.9).first - speed_exp) / speed_exp;
   o.metric = "relative error of the surge-front speed vs Martin & Moyce 1952 Table 2";
   return o;
 }

@@ -16,6 +16,7 @@
 #include <twophase_sph/io/progress.hpp>
 #include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
+#include <twophase_sph/reference/measured_data.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
 
@@ -38,33 +39,17 @@ using sim_t = tps::simulation<3, Real, physics>;
 struct measured {
   std::vector<double> t, h2, h4;
   bool interpolate(const std::vector<double>& y, double at, double& out) const {
-    for (std::size_t i = 0; i + 1 < t.size(); ++i)
-      if (t[i] <= at && at <= t[i + 1]) {
-        out = y[i] + (y[i + 1] - y[i]) * (at - t[i]) / (t[i + 1] - t[i]);
-        return true;
-      }
-    return false;
+    return tps::reference::interpolate(t, y, at, out);
   }
 };
 
+/// The gauges H2 and H4 of the table (columns t_s, h_col1_m, h2_m, h_col3_m, h4_m).
 measured read_measured(const std::string& path) {
   measured m;
   if (path.empty()) return m;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read --data " + path);
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::stringstream ss(line);
-    std::string c;
-    std::vector<double> v;
-    while (std::getline(ss, c, ',')) v.push_back(std::stod(c));
-    if (v.size() >= 5) m.t.push_back(v[0]), m.h2.push_back(v[2]), m.h4.push_back(v[4]);
+  for (const auto& row : tps::reference::read_csv_rows(path)) {
+    if (row.size() < 5) continue;
+    m.t.push_back(std::stod(row[0])), m.h2.push_back(std::stod(row[2])), m.h4.push_back(std::stod(row[4]));
   }
   return m;
 }

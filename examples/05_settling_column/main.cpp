@@ -15,10 +15,10 @@
 #include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
 #include <twophase_sph/io/scatter_plot.hpp>
+#include <twophase_sph/reference/settling_characteristics.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
-#include "../../tests/support/settling_characteristics.hpp"  // the exact solution (shared with the tests)
 
 #include <cmath>
 #include <filesystem>
@@ -29,7 +29,7 @@
 
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
-using tps::testing::settling_form;
+using tps::reference::settling_form;
 
 int main(int argc, char** argv) try {
   tps::scenes::settling_column_geometry g;
@@ -94,7 +94,7 @@ int main(int argc, char** argv) try {
       for (auto form : {settling_form::A, settling_form::B, settling_form::C}) {
         csv << ',';
         try {
-          const double e = tps::testing::settling_fraction(form, z / L, tau, g.alpha0);
+          const double e = tps::reference::settling_fraction(form, z / L, tau, g.alpha0);
           csv << e;
           if (form == settling_form::C) err += std::abs(a - e) * g.dx;
         } catch (const std::domain_error&) {  // past breaking or bed contact: no smooth solution
@@ -103,7 +103,7 @@ int main(int argc, char** argv) try {
       csv << '\n';
       pz.push_back(z), pa.push_back(a), pv.push_back(0.1 + 0.8 * double(k) / std::max<std::size_t>(1, times.size() - 1));
       try {
-        pz.push_back(z), pa.push_back(tps::testing::settling_fraction(settling_form::C, z / L, tau, g.alpha0)), pv.push_back(-1);
+        pz.push_back(z), pa.push_back(tps::reference::settling_fraction(settling_form::C, z / L, tau, g.alpha0)), pv.push_back(-1);
       } catch (const std::domain_error&) {
         pz.pop_back();
       }

@@ -14,6 +14,7 @@
 #include "catch_compat.hpp"
 
 #include <twophase_sph/physics/single_phase.hpp>
+#include <twophase_sph/reference/poiseuille_series.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
 
@@ -24,18 +25,6 @@ namespace test_poiseuille_2d {  // a test group compiles its sources as one unit
 
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
-
-namespace {
-double series(double z, double t, double L, double nu, double F) {
-  const double pi = 3.14159265358979323846;
-  double u = F / (2 * nu) * z * (L - z);
-  for (int n = 0; n < 200; ++n) {
-    const double k = 2 * n + 1;
-    u -= 4 * F * L * L / (nu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / L) * std::exp(-k * k * pi * pi * nu * t / (L * L));
-  }
-  return u;
-}
-}  // namespace
 
 TEST_CASE("2D Poiseuille flow from rest against the series solution", "[validation][poiseuille]") {
   using physics = tps::single_phase<tps::viscosity<tps::closures::laminar_morris>,
@@ -69,7 +58,7 @@ TEST_CASE("2D Poiseuille flow from rest against the series solution", "[validati
     for (int i = 0; i < h.size(); ++i) {
       if (h.component<f::kind>()[i] != 0) continue;
       const double z = h.component<f::position>(1)[i], u = h.component<f::velocity>(0)[i];
-      worst = std::max(worst, std::abs(u - series(z, sim.time(), L, nu, F)));
+      worst = std::max(worst, std::abs(u - tps::reference::poiseuille_velocity(z, sim.time(), L, nu, F)));
       CHECK(std::abs(h.component<f::velocity>(1)[i]) <= kProfileTol * u_max);  // no cross-flow
       ++n;
     }

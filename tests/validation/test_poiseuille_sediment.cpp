@@ -14,6 +14,7 @@
 // test can tell the effective viscosity apart).
 #include "catch_compat.hpp"
 
+#include <twophase_sph/reference/poiseuille_series.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
@@ -28,15 +29,7 @@ namespace f = twophase_sph::fields;
 
 namespace {
 constexpr double kAlphaTol = 1e-6, kVolumeTol = 1e-12;
-double series(double z, double t, double L, double nu, double F) {
-  const double pi = 3.14159265358979323846;
-  double u = F / (2 * nu) * z * (L - z);
-  for (int n = 0; n < 200; ++n) {
-    const double k = 2 * n + 1;
-    u -= 4 * F * L * L / (nu * pi * pi * pi * k * k * k) * std::sin(k * pi * z / L) * std::exp(-k * k * pi * pi * nu * t / (L * L));
-  }
-  return u;
-}
+using tps::reference::poiseuille_velocity;
 
 void poiseuille_with_sediment(const std::vector<double>& checks) {
   using physics = tps::two_phase<tps::viscosity<tps::closures::laminar_morris>>;
@@ -72,10 +65,10 @@ void poiseuille_with_sediment(const std::vector<double>& checks) {
     for (int i = 0; i < h.size(); ++i) {
       if (h.component<f::kind>()[i] != 0) continue;
       const double z = h.component<f::position>(1)[i], u = h.component<f::velocity>(0)[i];
-      const double us = h.component<f::sediment_velocity>(0)[i], exact = series(z, sim.time(), L, nu_e, F);
+      const double us = h.component<f::sediment_velocity>(0)[i], exact = poiseuille_velocity(z, sim.time(), L, nu_e, F);
       worst = std::max(worst, std::abs(u - exact));
       worst_s = std::max(worst_s, std::abs(us - exact));
-      worst_nu_f = std::max(worst_nu_f, std::abs(u - series(z, sim.time(), L, nu, F)));
+      worst_nu_f = std::max(worst_nu_f, std::abs(u - poiseuille_velocity(z, sim.time(), L, nu, F)));
       worst_alpha = std::max(worst_alpha, std::abs(h.component<f::sediment_fraction>()[i] - alpha));
     }
     std::printf("sediment Poiseuille t=%.3f s: worst |u_f - u_e| %.4f, |u_s - u_e| %.4f, |u_f - u(nu_f)| %.4f of u_max; "

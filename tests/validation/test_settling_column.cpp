@@ -5,7 +5,7 @@
 // water and resolves the water back-flow in a column closed at the bottom, so the net volume
 // flux (1 − α_s) u_f + α_s u_s vanishes and the sediment flux is α_s (1 − α_s) times the hindered
 // slip ω_s (1 − α_s)^1.65: the Kynch form C, α_t + [−ω_s α (1 − α)^2.65]_z = 0
-// (tests/support/settling_characteristics.hpp). The test compares with form C and reports the
+// (twophase_sph/reference/settling_characteristics.hpp). The test compares with form C and reports the
 // deviation of forms A (the talk's quasi-linear law) and B (water at rest).
 //
 // Set-up: the talk's bump α_s0/2 [1 − cos 2π (z − 0.1)/0.4] on 0.1 ≤ z ≤ 0.5 m, α_s0 = 0.2,
@@ -33,8 +33,8 @@
 // - Sediment volume: |Σ V_s / Σ V_s(0) − 1| ≤ kVolumeTol = 1e-12 (double; antisymmetric fluxes
 //   conserve it to round-off: ~1e-16 per step over ~10⁴ steps).
 #include "catch_compat.hpp"
-#include "settling_characteristics.hpp"
 
+#include <twophase_sph/reference/settling_characteristics.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
@@ -46,7 +46,7 @@ namespace test_settling_column {  // a test group compiles its sources as one un
 
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
-using tps::testing::settling_form;
+using tps::reference::settling_form;
 
 namespace {
 constexpr double kVolumeTol = 1e-12, kMinOrder = 0.5, kAlpha0 = 0.2, kOmega = 0.1, kL = 0.4;
@@ -65,7 +65,7 @@ double l1_error(const Host& h, settling_form form, double tau, double width) {
     if (h.template component<f::kind>()[i] != std::uint8_t(f::particle_kind::fluid)) continue;
     const double z = h.template component<f::position>(1)[i];
     const double vol = h.template component<f::mass>()[i] / h.template component<f::density>()[i];
-    const double exact = tps::testing::settling_fraction(form, z / kL, tau, kAlpha0);
+    const double exact = tps::reference::settling_fraction(form, z / kL, tau, kAlpha0);
     err += vol * std::abs(h.template component<f::sediment_fraction>()[i] - exact);
   }
   return err / (width * kAlpha0 * kL / 2);
@@ -116,8 +116,8 @@ double form_gap(settling_form other, double tau) {
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
     const double z = (i + 0.5) / n * 1.25;
-    s += std::abs(tps::testing::settling_fraction(other, z, tau, kAlpha0) -
-                  tps::testing::settling_fraction(settling_form::C, z, tau, kAlpha0));
+    s += std::abs(tps::reference::settling_fraction(other, z, tau, kAlpha0) -
+                  tps::reference::settling_fraction(settling_form::C, z, tau, kAlpha0));
   }
   return s * 1.25 / n / (kAlpha0 / 2);
 }

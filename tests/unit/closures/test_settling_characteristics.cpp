@@ -1,4 +1,4 @@
-// Tests of support/settling_characteristics.hpp, the exact (characteristics) solution of the 1-D
+// Tests of twophase_sph/reference/settling_characteristics.hpp, the exact (characteristics) solution of the 1-D
 // hindered-settling test for forms A, B, C, against the independent Python reference
 // shared/validation/settling_1d_reference.py (written separately, pure Python):
 //   [out]  numbers printed in shared/validation/settling_1d_reference_output.txt, i.e. the output
@@ -13,7 +13,8 @@
 // and on properties that need no reference: λ is the derivative of each form's flux, the profile
 // solves α_τ + λ(α) α_ζ = 0, and the sediment mass ∫α dζ stays A/2 while nothing reaches the bed.
 #include "catch_compat.hpp"
-#include "settling_characteristics.hpp"
+
+#include <twophase_sph/reference/settling_characteristics.hpp>
 
 #include <cmath>
 #include <limits>
@@ -21,7 +22,7 @@
 
 namespace test_settling_characteristics {  // a test group compiles its sources as one unit
 
-namespace st = twophase_sph::testing;
+namespace st = twophase_sph::reference;
 using st::settling_form;
 
 namespace {

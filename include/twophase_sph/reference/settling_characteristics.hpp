@@ -1,6 +1,7 @@
 /// \file settling_characteristics.hpp
 /// \brief Exact smooth solution of the 1-D hindered-settling test by the method of
-///        characteristics, for three transport laws (test support, not library API).
+///        characteristics, for three transport laws: the reference the settling-column test,
+///        example and accuracy benchmark compare with.
 ///
 /// Variables are nondimensional: ζ = z/L, τ = ω_s t/L with L = 0.4 m and ω_s the single-grain
 /// settling velocity; the only parameters are the peak fraction A and the slip exponent m
@@ -39,15 +40,15 @@
 /// and breaking time. α = 0 travels at λ(0) = −1 in every form, so the support of the bump at
 /// time τ is [1/4 − τ, 5/4 − τ], and its lower edge reaches the bed ζ = 0 at τ = 1/4.
 ///
-/// Cross-checked against the independent Python reference shared/validation/settling_1d_reference.py
-/// in tests/unit/closures/test_settling_characteristics.cpp.
+/// Cross-checked against an independent Python implementation in
+/// tests/unit/closures/test_settling_characteristics.cpp.
 #pragma once
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace twophase_sph::testing {
+namespace twophase_sph::reference {
 
 /// The three 1-D transport laws (see the file comment).
 enum class settling_form { A, B, C };
@@ -225,4 +226,4 @@ inline double peak_position(settling_form form, double tau, double A, double m =
   return settling_bump_peak + settling_detail::speed(form, A, m) * tau;
 }
 
-}  // namespace twophase_sph::testing
+}  // namespace twophase_sph::reference
