@@ -53,13 +53,15 @@ function(twophase_sph_group_filter var src)
   set(${var} "-#" -w NoTests "[#${stem}]${ARGN}" PARENT_SCOPE)
 endfunction()
 
-# --- unit tests: two groups; each source registered on its own, on every backend ---------------
+# --- unit tests: two groups (a new area joins one in _unit_groups); each source registered on its
+#     own, on every backend
 # The ctest names are <area>_<file> (e.g. kernels_test_wendland_c2), as for one executable per file.
 # OMP: registered with 1, 2 and 4 threads (races and reductions show up as thread-count effects).
 set(_unit_groups
   "unit_foundation:core|kernels|neighbours|io|mpi"   # storage, kernels, neighbour search, output
   "unit_physics:closures|operators|physics")          # closures, pair operators, physics policies
 file(GLOB_RECURSE _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/test_*.cpp)
+set(_unit_targets)
 foreach(group IN LISTS _unit_groups)
   string(REGEX REPLACE ":.*" "" target "${group}")
   string(REGEX REPLACE ".*:" "" areas "${group}")
@@ -71,8 +73,20 @@ foreach(group IN LISTS _unit_groups)
   endforeach()
   list(REMOVE_ITEM _unit_tests ${sources})
   twophase_sph_add_test_group(${target} ${sources})
+  list(APPEND _unit_targets ${target})
+  set(_unit_sources_${target} ${sources})
+endforeach()
+foreach(src IN LISTS _unit_tests)  # in an area of no group: an executable of its own, <area>_<file>
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(area ${src} DIRECTORY)
+  get_filename_component(area ${area} NAME)
+  twophase_sph_add_test_group(${area}_${name} ${src})
+  list(APPEND _unit_targets ${area}_${name})
+  set(_unit_sources_${area}_${name} ${src})
+endforeach()
+foreach(target IN LISTS _unit_targets)
   target_link_libraries(${target} PRIVATE twophase_sph_catch)
-  foreach(src IN LISTS sources)
+  foreach(src IN LISTS _unit_sources_${target})
     get_filename_component(name ${src} NAME_WE)
     get_filename_component(area ${src} DIRECTORY)
     get_filename_component(area ${area} NAME)
@@ -89,9 +103,6 @@ foreach(group IN LISTS _unit_groups)
     endif()
   endforeach()
 endforeach()
-if(_unit_tests)
-  message(FATAL_ERROR "tests/CMakeLists.txt: unit tests in no group of _unit_groups: ${_unit_tests}")
-endif()
 
 # --- compile-fail tests: each must fail to compile with its static_assert message -------------
 # The first line of each file is `// expect: <regular expression of the diagnostic>`.
