@@ -302,14 +302,14 @@ stage_profile() {
     bin=.gpubin; echo "== prebuilt binaries of $(head -1 .gpubin/commit.txt)"
   else
     configure cuda-sm90-variants
-    build cuda-sm90-variants ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched accuracy_benchmark scaling_benchmark
+    build cuda-sm90-variants ceilings_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched
     bin=build/gpu-prebuilt/benchmarks
   fi
   timeout 60 $bin/ceilings_benchmark --out "$out/ceilings.csv"
   if want throughput; then
     rm -f /tmp/thr_*.csv
     local exes=(dam_break_3d_benchmark) f v exe suffix
-    for f in $bin/dam_break_3d_benchmark_*; do [ -x "$f" ] && exes+=("$(basename "$f")"); done
+    for f in $bin/dam_break_3d_benchmark_*; do [ -f "$f" ] && [ -x "$f" ] && exes+=("$(basename "$f")"); done
     # physics first, then the builds: a short budget still compares every build on the base physics
     local physics_list; IFS=';' read -r -a physics_list <<< "${PROFILE_PHYSICS:-base 0;two_phase_full 0.1;two_phase 0.1}"
     for v in "${physics_list[@]}"; do set -- $v
