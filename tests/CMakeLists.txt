@@ -198,7 +198,9 @@ foreach(target IN LISTS _validation_targets)
     get_filename_component(name ${src} NAME_WE)
     twophase_sph_group_filter(spec ${src} "~[full]")
     add_test(NAME validation_${name} COMMAND ${target} ${spec})
-    set_tests_properties(validation_${name} PROPERTIES LABELS "validation" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+    # COST: ctest -j starts the long validations first and fills the other cores with short tests
+    set_tests_properties(validation_${name} PROPERTIES LABELS "validation" COST 100
+                         ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
     file(STRINGS ${src} _has_full REGEX "\\[full\\]")
     if(_has_full)
       twophase_sph_group_filter(spec ${src} "[full]")
