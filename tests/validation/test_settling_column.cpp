@@ -129,8 +129,9 @@ void check_two_resolutions(const settling_result& coarse, const settling_result&
   check_common(coarse);
   check_common(fine);
   for (std::size_t k = 0; k < taus.size(); ++k) {
-    INFO("dx " << coarse.dx << " -> " << fine.dx << ", tau " << taus[k] << ": gap A-C "
-               << form_gap(settling_form::A, taus[k]) << ", B-C " << form_gap(settling_form::B, taus[k]));
+    // (the exact-form gaps are printed by the test case: each costs a 20000-point integral of the
+    // exact profiles, far more than the checks, and INFO would evaluate them on success too)
+    INFO("dx " << coarse.dx << " -> " << fine.dx << ", tau " << taus[k]);
     CHECK(fine.l1_c[k] < coarse.l1_c[k]);  // converging
     CHECK(fine.l1_c[k] < fine.l1_a[k]);
     CHECK(fine.l1_c[k] < fine.l1_b[k]);
