@@ -5,7 +5,7 @@
 // water and resolves the water back-flow in a column closed at the bottom, so the net volume
 // flux (1 − α_s) u_f + α_s u_s vanishes and the sediment flux is α_s (1 − α_s) times the hindered
 // slip ω_s (1 − α_s)^1.65: the Kynch form C, α_t + [−ω_s α (1 − α)^2.65]_z = 0
-// (tests/support/settling_characteristics.hpp). The test compares with form C and reports the
+// (twophase_sph/reference/settling_characteristics.hpp). The test compares with form C and reports the
 // deviation of forms A (Shi & Yu's quasi-linear law) and B (water at rest).
 //
 // Set-up: Shi & Yu's bump α_s0/2 [1 − cos 2π (z − 0.1)/0.4] on 0.1 ≤ z ≤ 0.5 m, α_s0 = 0.2,
@@ -21,14 +21,20 @@
 //   below a quarter of this bound at the resolutions run (see the printed table).
 // - Form discrimination: at the finest resolution run, the error against form C must be smaller
 //   than the deviation of form A and of form B from form C (the model must tell them apart).
+// - Resolutions: the CI label runs dx = 0.02 and 0.01 m, `full` dx = 0.01, 0.005 and 0.0025 m.
+//   Each halving of dx costs 8× (4× the particles, 2× the steps: Δt ∝ dx): the former CI pair
+//   (0.01, 0.005) took ~550 s on one core, 8/9 of it at 0.005. The CI pair asserts the same physics (L1 within
+//   the first-order bound kL1Tol(dx) of ITS dx, error falling from coarse to fine, form C told apart
+//   from A and B at the finer dx, sediment volume conserved) at 1/8 of the cost, and `full` asserts
+//   it again for the pairs (0.01, 0.005) and (0.005, 0.0025), with the observed order.
 // - Convergence ([full], three resolutions): observed order between successive resolutions
 //   ≥ kMinOrder = 0.5 (first-order upwind, reduced near the free surface and by the pressure
 //   noise; a non-converging scheme gives ≈ 0).
 // - Sediment volume: |Σ V_s / Σ V_s(0) − 1| ≤ kVolumeTol = 1e-12 (double; antisymmetric fluxes
 //   conserve it to round-off: ~1e-16 per step over ~10⁴ steps).
 #include "catch_compat.hpp"
-#include "settling_characteristics.hpp"
 
+#include <twophase_sph/reference/settling_characteristics.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
@@ -36,9 +42,11 @@
 #include <cstdio>
 #include <vector>
 
+namespace test_settling_column {  // a test group compiles its sources as one unit
+
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
-using tps::testing::settling_form;
+using tps::reference::settling_form;
 
 namespace {
 constexpr double kVolumeTol = 1e-12, kMinOrder = 0.5, kAlpha0 = 0.2, kOmega = 0.1, kL = 0.4;
@@ -57,7 +65,7 @@ double l1_error(const Host& h, settling_form form, double tau, double width) {
     if (h.template component<f::kind>()[i] != std::uint8_t(f::particle_kind::fluid)) continue;
     const double z = h.template component<f::position>(1)[i];
     const double vol = h.template component<f::mass>()[i] / h.template component<f::density>()[i];
-    const double exact = tps::testing::settling_fraction(form, z / kL, tau, kAlpha0);
+    const double exact = tps::reference::settling_fraction(form, z / kL, tau, kAlpha0);
     err += vol * std::abs(h.template component<f::sediment_fraction>()[i] - exact);
   }
   return err / (width * kAlpha0 * kL / 2);
@@ -108,25 +116,32 @@ double form_gap(settling_form other, double tau) {
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
     const double z = (i + 0.5) / n * 1.25;
-    s += std::abs(tps::testing::settling_fraction(other, z, tau, kAlpha0) -
-                  tps::testing::settling_fraction(settling_form::C, z, tau, kAlpha0));
+    s += std::abs(tps::reference::settling_fraction(other, z, tau, kAlpha0) -
+                  tps::reference::settling_fraction(settling_form::C, z, tau, kAlpha0));
   }
   return s * 1.25 / n / (kAlpha0 / 2);
 }
-}  // namespace
 
-TEST_CASE("settling column follows the Kynch form C, two resolutions", "[validation][two_phase][settling]") {
-  const std::vector<double> taus = {0.1, 0.2};
-  const auto coarse = settle(0.01, taus), fine = settle(0.005, taus);
+/// The two-resolution assertions: both within their bound, the finer closer to form C than the
+/// coarser, and the finer nearer to form C than to the other two transport laws.
+void check_two_resolutions(const settling_result& coarse, const settling_result& fine,
+                           const std::vector<double>& taus) {
   check_common(coarse);
   check_common(fine);
   for (std::size_t k = 0; k < taus.size(); ++k) {
+    // (the exact-form gaps are printed by the test case: each costs a 20000-point integral of the
+    // exact profiles, far more than the checks, and INFO would evaluate them on success too)
+    INFO("dx " << coarse.dx << " -> " << fine.dx << ", tau " << taus[k]);
     CHECK(fine.l1_c[k] < coarse.l1_c[k]);  // converging
-    INFO("tau " << taus[k] << ": gap A-C " << form_gap(settling_form::A, taus[k]) << ", B-C "
-                << form_gap(settling_form::B, taus[k]));
     CHECK(fine.l1_c[k] < fine.l1_a[k]);
     CHECK(fine.l1_c[k] < fine.l1_b[k]);
   }
+}
+}  // namespace
+
+TEST_CASE("settling column follows the Kynch form C, dx 0.02 and 0.01 m", "[validation][two_phase][settling]") {
+  const std::vector<double> taus = {0.1, 0.2};
+  check_two_resolutions(settle(0.02, taus), settle(0.01, taus), taus);
   std::printf("exact-form gaps at tau 0.2: A-C %.4f, B-C %.4f\n", form_gap(settling_form::A, 0.2),
               form_gap(settling_form::B, 0.2));
 }
@@ -135,7 +150,7 @@ TEST_CASE("settling column: convergence over three resolutions", "[validation][t
   const std::vector<double> taus = {0.1, 0.2};
   std::vector<settling_result> runs;
   for (double dx : {0.01, 0.005, 0.0025}) runs.push_back(settle(dx, taus));
-  for (const auto& r : runs) check_common(r);
+  for (std::size_t i = 0; i + 1 < runs.size(); ++i) check_two_resolutions(runs[i], runs[i + 1], taus);
   for (std::size_t k = 0; k < taus.size(); ++k)
     for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
       const double order = std::log(runs[i].l1_c[k] / runs[i + 1].l1_c[k]) / std::log(runs[i].dx / runs[i + 1].dx);
@@ -143,3 +158,5 @@ TEST_CASE("settling column: convergence over three resolutions", "[validation][t
       CHECK(order >= kMinOrder);
     }
 }
+
+}  // namespace test_settling_column
