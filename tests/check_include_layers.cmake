@@ -6,28 +6,31 @@
 # folders of one layer are independent of each other (none includes another of its layer), so
 # each can be read, tested and changed without the others above it.
 #   0 core         particle storage, fields, vectors, options, execution policies (+ the generated config.hpp)
-#   1 kernels neighbours closures integrators boundaries io reference
+#   1 kernels neighbours closures boundaries io reference
 #                  the building blocks: smoothing kernels, the cell list, the physical closures,
-#                  time integrators, wall treatment, file output, and the reference solutions and
-#                  measured-data readers that results are compared with; each needs only core
-#   2 operators physics scenes
-#                  pair operators (kernels of the building blocks combined), physics policy sets,
-#                  initial particle layouts
-#   3 root         the headers directly in include/twophase_sph: the simulation front end
-#                  (simulation.hpp, two_phase_simulation.hpp, diagnostics, configuration, umbrella)
-#   4 cases mpi    what is built on a simulation: ready-made cases, the decomposed (MPI) runs
+#                  wall treatment, file output, and the reference solutions and measured-data
+#                  readers that results are compared with; each needs only core
+#   2 operators integrators scenes
+#                  pair operators (kernels of the building blocks combined), time integrators and
+#                  step limits (they read the closures' EOS and drag), initial particle layouts
+#   3 physics driver
+#                  the physics option sets (closures checked against their concepts, the
+#                  integrator chosen), and the one simulation driver with the model of each physics
+#                  (passes, integrator stages, step limits, health checks, observables)
+#   4 root         the headers directly in include/twophase_sph: the public entry points
+#                  (simulation.hpp, two_phase_simulation.hpp, configuration, umbrella)
+#   5 cases mpi    what is built on a simulation: ready-made cases, the decomposed (MPI) runs
 cmake_minimum_required(VERSION 3.25)  # script mode: the policies of this CMake (IN_LIST)
 
 set(_layers               # one entry per layer, its folders separated by |
   "core"
-  "kernels|neighbours|closures|integrators|boundaries|io|reference"
-  "operators|physics|scenes"
+  "kernels|neighbours|closures|boundaries|io|reference"
+  "operators|integrators|scenes"
+  "physics|driver"
   "root"
   "cases|mpi")
 
-# TEMPORARY exception (delete this line once core/rank_link.hpp no longer includes the root
-# simulation_diagnostics.hpp): the one include that breaks the layers today.
-set(_allowed_exceptions "core/rank_link.hpp -> simulation_diagnostics.hpp")
+set(_allowed_exceptions)  # none: every include follows the layers
 
 if(NOT INCLUDE_DIR)
   message(FATAL_ERROR "check_include_layers: pass -DINCLUDE_DIR=<repository>/include")
