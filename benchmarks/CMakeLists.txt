@@ -1,4 +1,7 @@
-# Benchmark executables: each writes CSV. Small sizes run as ctest smoke tests.
+# Benchmark executables: each writes CSV. Small sizes run as ctest smoke tests. Their command
+# lines are CLI11's (examples/common/options.hpp): --help, typed and range-checked options,
+# comma-separated lists, exit code 2 on bad input with a message naming the option.
+include(${PROJECT_SOURCE_DIR}/examples/common/command_line.cmake)
 add_executable(neighbour_benchmark)
 twophase_sph_target_sources(neighbour_benchmark neighbours/neighbour_benchmark.cpp)
 target_link_libraries(neighbour_benchmark PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
@@ -17,13 +20,15 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/dam_break_3d_smoke.csv)
   set_tests_properties(benchmark_dam_break_3d_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   # --help prints the options and runs nothing; a key without its value is refused by name
-  add_test(NAME benchmark_dam_break_3d_help COMMAND dam_break_3d_benchmark --help)
-  set_tests_properties(benchmark_dam_break_3d_help PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "--cells-per-support 1,2 cells per support radius"
-                       FAIL_REGULAR_EXPRESSION "particle-steps/s")
-  add_test(NAME benchmark_dam_break_3d_missing_value COMMAND dam_break_3d_benchmark --dx 0.05 --steps)
-  set_tests_properties(benchmark_dam_break_3d_missing_value PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "error: --steps needs a value")
+  twophase_sph_add_exit_test(benchmark_dam_break_3d_help 0 "--cells-per-support[^\n]*cells per support radius" benchmark
+                             $<TARGET_FILE:dam_break_3d_benchmark> --help)
+  set_tests_properties(benchmark_dam_break_3d_help PROPERTIES FAIL_REGULAR_EXPRESSION "particle-steps/s")
+  twophase_sph_add_exit_test(benchmark_dam_break_3d_missing_value 2 "--steps: 1 required INT missing" benchmark
+                             $<TARGET_FILE:dam_break_3d_benchmark> --dx 0.05 --steps)
+  twophase_sph_add_exit_test(benchmark_dam_break_3d_bad_list_entry 2 "--dx: Value 2 not in range" benchmark
+                             $<TARGET_FILE:dam_break_3d_benchmark> --dx 0.05,2)
+  twophase_sph_add_exit_test(benchmark_dam_break_3d_bad_physics 2 "--physics: three_phase not in" benchmark
+                             $<TARGET_FILE:dam_break_3d_benchmark> --physics three_phase)
 endif()
 
 add_executable(accuracy_benchmark)
@@ -37,12 +42,12 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --integrators predictor_corrector,symplectic
                    --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke.csv)
   set_tests_properties(benchmark_accuracy_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  add_test(NAME benchmark_accuracy_help COMMAND accuracy_benchmark --help)
-  set_tests_properties(benchmark_accuracy_help PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "--cases settling,poiseuille,hydrostatic,dam_break")
-  add_test(NAME benchmark_accuracy_stray_word COMMAND accuracy_benchmark poiseuille)
-  set_tests_properties(benchmark_accuracy_stray_word PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "error: 'poiseuille' is not an option")
+  twophase_sph_add_exit_test(benchmark_accuracy_help 0 "--cases[^\n]*settling,poiseuille,hydrostatic,dam_break" benchmark
+                             $<TARGET_FILE:accuracy_benchmark> --help)
+  twophase_sph_add_exit_test(benchmark_accuracy_stray_word 2 "The following argument was not expected: poiseuille"
+                             benchmark $<TARGET_FILE:accuracy_benchmark> poiseuille)
+  twophase_sph_add_exit_test(benchmark_accuracy_bad_cfl 2 "--cfl: must be a finite number" benchmark
+                             $<TARGET_FILE:accuracy_benchmark> --cfl 0.2,inf)
 endif()
 
 add_executable(scaling_benchmark)
@@ -54,12 +59,12 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/scaling_smoke.csv)
   set_tests_properties(benchmark_scaling_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   # bad input is refused with a message naming the argument and what is allowed
-  add_test(NAME benchmark_scaling_bad_dim COMMAND scaling_benchmark --dim 4)
-  set_tests_properties(benchmark_scaling_bad_dim PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "error: --dim must be 2 or 3")
-  add_test(NAME benchmark_scaling_bad_physics COMMAND scaling_benchmark --physics single_phase,three_phase)
-  set_tests_properties(benchmark_scaling_bad_physics PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "error: --physics must be a list of single_phase, two_phase, two_phase_full, got 'three_phase'")
+  twophase_sph_add_exit_test(benchmark_scaling_bad_dim 2 "--dim: 4 not in {2,3}" benchmark
+                             $<TARGET_FILE:scaling_benchmark> --dim 4)
+  twophase_sph_add_exit_test(benchmark_scaling_bad_physics 2
+                             "--physics: three_phase not in {single_phase,two_phase,two_phase_full}" benchmark
+                             $<TARGET_FILE:scaling_benchmark> --physics single_phase,three_phase)
+  twophase_sph_add_exit_test(benchmark_scaling_help 0 "--dry-run" benchmark $<TARGET_FILE:scaling_benchmark> --help)
 endif()
 
 # The same 3D benchmark with batched neighbour visits (8 per thread), for A/B on a GPU.
@@ -100,7 +105,17 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
            COMMAND ceilings_benchmark --stream-mb 8 --fma-chain 64 --repeats 1
                    --out ${CMAKE_CURRENT_BINARY_DIR}/ceilings_smoke.csv)
   set_tests_properties(benchmark_ceilings_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  add_test(NAME benchmark_ceilings_bad_input COMMAND ceilings_benchmark --stream-mb 0)
-  set_tests_properties(benchmark_ceilings_bad_input PROPERTIES LABELS "benchmark"
-                       PASS_REGULAR_EXPRESSION "error: --stream-mb must be in")
+  twophase_sph_add_exit_test(benchmark_ceilings_bad_input 2 "--stream-mb: Value 0 not in range" benchmark
+                             $<TARGET_FILE:ceilings_benchmark> --stream-mb 0)
+  twophase_sph_add_exit_test(benchmark_neighbours_bad_dims 2 "--dims: 4 not in {2,3}" benchmark
+                             $<TARGET_FILE:neighbour_benchmark> --dims 2,4)
 endif()
+
+# every benchmark's command line goes through CLI11 (examples/common/options.hpp)
+foreach(_bench neighbour_benchmark dam_break_3d_benchmark dam_break_3d_benchmark_batched dam_break_3d_benchmark_lb3
+               dam_break_3d_benchmark_lb4 dam_break_3d_benchmark_fastmath accuracy_benchmark scaling_benchmark
+               ceilings_benchmark)
+  if(TARGET ${_bench})
+    twophase_sph_use_command_line(${_bench})
+  endif()
+endforeach()

@@ -1,11 +1,31 @@
-# Examples: numbered tutorials, each an executable and a ctest smoke run.
+# Examples: numbered tutorials, each an executable and a ctest smoke run. Their command lines
+# (CLI11) and summaries (nlohmann-json) go through examples/common/options.hpp.
+include(${CMAKE_CURRENT_SOURCE_DIR}/common/command_line.cmake)
+
 function(twophase_sph_add_example dir name)
   add_executable(${name})
   twophase_sph_target_sources(${name} ${dir}/main.cpp)
   target_link_libraries(${name} PRIVATE twophase_sph::twophase_sph twophase_sph::backend twophase_sph_warnings)
+  twophase_sph_use_command_line(${name})
   if(TARGET twophase_sph_hdf5)
     target_link_libraries(${name} PRIVATE twophase_sph_hdf5)
   endif()
+endfunction()
+
+# The command line of every example (ctest, label `example`): --help exits 0 and lists --dx;
+# `bad` (a value out of range, or not finite) exits 2 with a message naming the option; a TOML
+# file written here is read by --config, and the run's config.toml shows its value `expect`.
+function(twophase_sph_example_cli_tests name bad_option bad_value bad_regex config_text expect)
+  twophase_sph_add_exit_test(example_${name}_help 0 "--dx" example $<TARGET_FILE:${name}> --help)
+  twophase_sph_add_exit_test(example_${name}_rejects_${bad_option} 2 "${bad_regex}" example
+                             $<TARGET_FILE:${name}> --${bad_option} ${bad_value})
+  twophase_sph_add_exit_test(example_${name}_rejects_non_finite 2 "--dx: must be a finite number" example
+                             $<TARGET_FILE:${name}> --dx nan)
+  set(_toml ${CMAKE_CURRENT_BINARY_DIR}/example_${name}_config.toml)
+  file(WRITE ${_toml} "# parameters of a small ${name} run, read by --config\n${config_text}")
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/example_${name}_config)
+  twophase_sph_add_config_test(example_${name}_reads_config example ${_out}/config.toml "${expect}"
+                               $<TARGET_FILE:${name}> --config ${_toml} --out ${_out})
 endfunction()
 
 twophase_sph_add_example(01_neighbour_density neighbour_density)
@@ -13,9 +33,7 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   add_test(NAME example_neighbour_density
            COMMAND neighbour_density --dx 0.02 --out ${CMAKE_CURRENT_BINARY_DIR}/example_neighbour_density)
   set_tests_properties(example_neighbour_density PROPERTIES LABELS "example")
-  add_test(NAME example_neighbour_density_rejects_bad_dx COMMAND neighbour_density --dx -1)
-  set_tests_properties(example_neighbour_density_rejects_bad_dx PROPERTIES
-                       LABELS "example" PASS_REGULAR_EXPRESSION "--dx must be")
+  twophase_sph_example_cli_tests(neighbour_density dx -1 "--dx: Value -1 not in range" "dx = 0.05\n" "dx=0.05")
 endif()
 
 twophase_sph_add_example(02_dam_break_2d dam_break_2d)
@@ -23,9 +41,8 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   add_test(NAME example_dam_break_2d
            COMMAND dam_break_2d --dx 0.0146 --t-end 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_dam_break_2d)
   set_tests_properties(example_dam_break_2d PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  add_test(NAME example_dam_break_2d_rejects_bad_input COMMAND dam_break_2d --cfl 2)
-  set_tests_properties(example_dam_break_2d_rejects_bad_input PROPERTIES
-                       LABELS "example" PASS_REGULAR_EXPRESSION "--cfl must be in")
+  twophase_sph_example_cli_tests(dam_break_2d cfl 2 "--cfl: Value 2 not in range" "dx = 0.0146\nt-end = 0.01\n"
+                                 "t-end=0.01")
 endif()
 
 twophase_sph_add_example(03_spheric_test2_3d spheric_test2_3d)
@@ -34,6 +51,7 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
            COMMAND spheric_test2_3d --dx 0.06 --t-end 0.02 --data ${PROJECT_SOURCE_DIR}/tests/data/kleefsman_2005_heights.csv
                    --out ${CMAKE_CURRENT_BINARY_DIR}/example_spheric_test2_3d)
   set_tests_properties(example_spheric_test2_3d PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  twophase_sph_example_cli_tests(spheric_test2_3d dx 1 "--dx: Value 1 not in range" "dx = 0.1\nt-end = 0\n" "dx=0.1")
 endif()
 
 # With HDF5: a run, a restart from its checkpoint, and an independent reader (h5py) on the series.
@@ -51,6 +69,12 @@ if(TWOPHASE_SPH_ENABLE_TESTS AND TARGET twophase_sph_hdf5)
              COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/check_snapshots.py ${_db_dir} --expect 5)
     set_tests_properties(example_dam_break_2d_snapshots_h5py PROPERTIES FIXTURES_REQUIRED db_restart
                          LABELS "example;hdf5" PASS_REGULAR_EXPRESSION "check_snapshots: ok")
+    # the snapshots carry units, every option of the run, the physics, the version and the commit
+    add_test(NAME example_dam_break_2d_run_attributes
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/check_run_attributes.py ${_db_dir}
+                     --option dx=0.0146 --option output-every=0.025)
+    set_tests_properties(example_dam_break_2d_run_attributes PROPERTIES FIXTURES_REQUIRED db_restart
+                         LABELS "example;hdf5" PASS_REGULAR_EXPRESSION "check_run_attributes: ok")
   endif()
 endif()
 
@@ -59,9 +83,8 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   add_test(NAME example_sand_dump_2d
            COMMAND sand_dump_2d --dx 0.01 --t-end 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_sand_dump_2d)
   set_tests_properties(example_sand_dump_2d PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  add_test(NAME example_sand_dump_2d_rejects_bad_input COMMAND sand_dump_2d --alpha0 0.9)
-  set_tests_properties(example_sand_dump_2d_rejects_bad_input PROPERTIES
-                       LABELS "example" PASS_REGULAR_EXPRESSION "--alpha0 must be in")
+  twophase_sph_example_cli_tests(sand_dump_2d alpha0 0.9 "--alpha0: Value 0.9 not in range" "dx = 0.02\nt-end = 0\n"
+                                 "dx=0.02")
 endif()
 
 twophase_sph_add_example(05_settling_column settling_column)
@@ -73,9 +96,10 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
            COMMAND sedimentation_column --dx 0.003 --t-end 60 --out ${CMAKE_CURRENT_BINARY_DIR}/example_sedimentation_column)
   set_tests_properties(example_settling_column example_sedimentation_column PROPERTIES
                        LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  add_test(NAME example_settling_column_rejects_bad_input COMMAND settling_column --alpha0 0.7)
-  set_tests_properties(example_settling_column_rejects_bad_input PROPERTIES
-                       LABELS "example" PASS_REGULAR_EXPRESSION "--alpha0 must be in")
+  twophase_sph_example_cli_tests(settling_column alpha0 0.7 "--alpha0: Value 0.7 not in range"
+                                 "dx = 0.05\ntimes = [0, 0.01]\n" "dx=0.05")
+  twophase_sph_example_cli_tests(sedimentation_column dx 1 "--dx: Value 1 not in range"
+                                 "dx = 0.003\nt-end = 1\nevery = 1\n" "t-end=1")
 endif()
 
 # Decomposed runs (with MPI): the 2D dam break on 2 host ranks, and its bad-input message.
@@ -98,10 +122,21 @@ if(TWOPHASE_SPH_HAVE_MPI)
       set_tests_properties(example_mpi_dam_break_restart_np3 PROPERTIES LABELS "example;mpi" PROCESSORS 3
                            FIXTURES_REQUIRED mpi_db_first ENVIRONMENT "${_mpi_env}" PASS_REGULAR_EXPRESSION "restarting from")
     endif()
-    add_test(NAME example_mpi_dam_break_rejects_bad_input
-             COMMAND ${TWOPHASE_SPH_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:mpi_dam_break> --dim 4)
-    set_tests_properties(example_mpi_dam_break_rejects_bad_input PROPERTIES LABELS "example;mpi" ENVIRONMENT "${_mpi_env}"
-                         PASS_REGULAR_EXPRESSION "--dim must be in")
+    # bad input: every rank exits 2 (mpiexec passes it on), rank 0 names the option
+    twophase_sph_add_exit_test(example_mpi_dam_break_rejects_bad_input 2 "--dim: 4 not in" "example;mpi"
+                               ${TWOPHASE_SPH_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:mpi_dam_break> --dim 4)
+    twophase_sph_add_exit_test(example_mpi_dam_break_help 0 "--rebalance-every" "example;mpi"
+                               ${TWOPHASE_SPH_MPIEXEC} -np 1 $<TARGET_FILE:mpi_dam_break> --help)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break_config.toml
+         "# a small 2-rank run, read by --config\ndx = 0.0146\nt-end = 0.01\n")
+    twophase_sph_add_config_test(example_mpi_dam_break_reads_config "example;mpi"
+                                 ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break_config/config.toml "t-end=0.01"
+                                 ${TWOPHASE_SPH_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:mpi_dam_break>
+                                 --config ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break_config.toml
+                                 --out ${CMAKE_CURRENT_BINARY_DIR}/example_mpi_dam_break_config)
+    set_tests_properties(example_mpi_dam_break_rejects_bad_input example_mpi_dam_break_help
+                         example_mpi_dam_break_reads_config PROPERTIES ENVIRONMENT "${_mpi_env}")
+    set_tests_properties(example_mpi_dam_break_reads_config PROPERTIES PROCESSORS 2)
   endif()
 endif()
 include(${PROJECT_SOURCE_DIR}/python/plot_tests.cmake)

@@ -25,7 +25,7 @@
 // Plot: benchmarks/accuracy/plot_accuracy.py F (error against wall time per case, Pareto front).
 #include "../../tests/support/settling_characteristics.hpp"
 #include "../../tests/validation/validation_support.hpp"
-#include "../support/key_value_arguments.hpp"
+#include "../../examples/common/options.hpp"
 
 #include <twophase_sph/kernels/quintic_spline.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
@@ -244,17 +244,6 @@ outcome run_case(const setting& s) {
   throw std::invalid_argument("--integrators takes predictor_corrector, symplectic (got " + s.integrator + ")");
 }
 
-template <class T>
-std::vector<T> parse(const std::string& text) {
-  std::vector<T> v;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if constexpr (std::is_same_v<T, std::string>) v.push_back(item);
-    else if constexpr (std::is_same_v<T, int>) v.push_back(std::stoi(item));
-    else v.push_back(std::stod(item));
-  }
-  return v;
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -263,32 +252,39 @@ int main(int argc, char** argv) try {
   std::vector<int> resolutions = {20, 40}, filters = {10};
   std::vector<double> ratios = {1.3, 2.0}, cfls = {0.2};
   std::string out = "accuracy_benchmark.csv";
-  const std::string usage =
-      "accuracy_benchmark: run time against error (one CSV row per run)\n"
-      "  --cases settling,poiseuille,hydrostatic,dam_break   [all four]\n"
-      "  --resolutions 20,40      particles per reference length, each in [10, 400]\n"
-      "  --h-over-dx 1.3,2.0      --cfl 0.2 (each in (0, 0.5])   --precision float,double [double]\n"
-      "  --kernels wendland_c2,quintic_spline [wendland_c2]\n"
-      "  --filter-period 10       mixture Shepard period of the settling case (0 = off)\n"
-      "  --integrators predictor_corrector,symplectic [predictor_corrector]\n"
-      "  --out F                  CSV file [accuracy_benchmark.csv]\n"
-      "(the file comment of benchmarks/accuracy/accuracy_benchmark.cpp explains each case and its error)";
-  for (const auto& [k, v] : twophase_sph_bench::key_value_arguments(argc, argv, usage)) {
-    if (k == "--cases") cases = parse<std::string>(v);
-    else if (k == "--resolutions") resolutions = parse<int>(v);
-    else if (k == "--h-over-dx") ratios = parse<double>(v);
-    else if (k == "--cfl") cfls = parse<double>(v);
-    else if (k == "--precision") precisions = parse<std::string>(v);
-    else if (k == "--kernels") kernels = parse<std::string>(v);
-    else if (k == "--filter-period") filters = parse<int>(v);
-    else if (k == "--integrators") integrators = parse<std::string>(v);
-    else if (k == "--out") out = v;
-    else throw std::invalid_argument("unknown argument " + k + " (see --help)");
-  }
-  for (int r : resolutions)
-    if (r < 10 || r > 400) throw std::invalid_argument("--resolutions: each must be in [10, 400]");
-  for (double c : cfls)
-    if (!(c > 0 && c <= 0.5)) throw std::invalid_argument("--cfl: each must be in (0, 0.5]");
+  CLI::App app{"accuracy_benchmark: run time against error, one CSV row per run (the file comment of "
+               "benchmarks/accuracy/accuracy_benchmark.cpp explains each case and its error)",
+               "accuracy_benchmark"};
+  examples::set_conventions(app);
+  app.add_option("--cases", cases, "cases, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"settling", "poiseuille", "hydrostatic", "dam_break"}));
+  app.add_option("--resolutions", resolutions, "particles per reference length, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(10, 400));
+  app.add_option("--h-over-dx", ratios, "smoothing lengths over spacing, comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::Range(1.0, 3.0));
+  app.add_option("--cfl", cfls, "Courant factors, comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.0, 0.5));
+  app.add_option("--precision", precisions, "floating-point types, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"float", "double"}));
+  app.add_option("--kernels", kernels, "kernels, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"wendland_c2", "quintic_spline"}));
+  app.add_option("--filter-period", filters, "mixture Shepard periods of the settling case (0 = off), comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--integrators", integrators, "time integrators, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"predictor_corrector", "symplectic"}));
+  app.add_option("--out", out, "CSV file");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
   std::ofstream csv(out);
   if (!csv) throw std::runtime_error("cannot write " + out);
   csv << "case,resolution,h_over_dx,kernel,precision,cfl,filter_period,integrator,backend,card,particles,steps,wall_s,"

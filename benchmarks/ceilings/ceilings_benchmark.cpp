@@ -12,6 +12,8 @@
 #include <twophase_sph/core/execution.hpp>
 #include <twophase_sph/core/macros.hpp>
 
+#include "../../examples/common/options.hpp"
+
 #include <thrust/device_vector.h>
 #include <thrust/for_each.h>
 #include <thrust/gather.h>
@@ -66,39 +68,21 @@ double best_of(int repeats, F&& f) {
   return best;
 }
 
-double positive(const std::string& name, const std::string& v, double lo, double hi) {
-  double x = 0;
-  try {
-    x = std::stod(v);
-  } catch (const std::exception&) {
-    throw std::invalid_argument(name + " must be a number, got '" + v + "'");
-  }
-  if (!(x >= lo && x <= hi))
-    throw std::invalid_argument(name + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v);
-  return x;
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
   double stream_mb = 1024, window_kb = 4096;
   int chain = 4096, repeats = 5;
   std::string out = "ceilings.csv";
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help") {
-      std::cout << "ceilings_benchmark [--stream-mb 1024] [--window-kb 4096] [--fma-chain 4096] [--repeats 5] "
-                   "[--out ceilings.csv]\n";
-      return 0;
-    }
-    if (i + 1 >= argc) throw std::invalid_argument(k + " needs a value");
-    const std::string v = argv[++i];
-    if (k == "--stream-mb") stream_mb = positive(k, v, 1, 65536);
-    else if (k == "--window-kb") window_kb = positive(k, v, 1, 1 << 20);
-    else if (k == "--fma-chain") chain = int(positive(k, v, 16, 1 << 20));
-    else if (k == "--repeats") repeats = int(positive(k, v, 1, 1000));
-    else if (k == "--out") out = v;
-    else throw std::invalid_argument("unknown argument " + k + " (--stream-mb, --window-kb, --fma-chain, --repeats, --out)");
-  }
+  CLI::App app{"ceilings_benchmark: measured ceilings (stream, cached gather, FP32 multiply-add) for the roofline",
+               "ceilings_benchmark"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--stream-mb", stream_mb, 1, 65536, "array size of the stream and gather tests (MiB)");
+  examples::add_real(app, "--window-kb", window_kb, 1, 1 << 20, "gather window: indices shuffled within it (KiB)");
+  app.add_option("--fma-chain", chain, "dependent multiply-adds per thread")->check(CLI::Range(16, 1 << 20));
+  app.add_option("--repeats", repeats, "timed runs, the fastest kept")->check(CLI::Range(1, 1000));
+  app.add_option("--out", out, "CSV file");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
   std::ofstream csv(out);
   if (!csv) throw std::runtime_error("cannot write " + out);
   csv << "ceiling,value,unit,N,backend,card\n";

@@ -16,7 +16,7 @@
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
-#include "../support/key_value_arguments.hpp"
+#include "../../examples/common/options.hpp"
 #include "../support/step_timing.hpp"
 
 #include <cstdio>
@@ -45,24 +45,15 @@ using physics_two_phase_sps = tps::two_phase<tps::turbulence<c::damped_smagorins
 using physics_two_phase_full = tps::two_phase<tps::sediment_pressure<c::contact_and_collision_pressure>,
                                               tps::turbulence<c::damped_smagorinsky>>;
 
-namespace {
-std::vector<double> parse(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  std::string x;
-  while (std::getline(ss, x, ',')) v.push_back(std::stod(x));
-  return v;
-}
-}  // namespace
 
 template <class physics>
 void run_variant(const std::string& variant, const std::string& which, const std::vector<double>& dxs,
-                 const std::vector<double>& ratios, const std::vector<double>& cells_per_support, int warmup, int steps,
+                 const std::vector<double>& ratios, const std::vector<int>& cells_per_support, int warmup, int steps,
                  std::ostream& csv, double sediment) {
   using sim_t = tps::simulation<3, Real, physics>;
   for (double dx : dxs)
     for (double r : ratios)
-    for (double cps : cells_per_support) {
+    for (int cps : cells_per_support) {
       if (which != "spheric_test2" && which != "dualsphysics")
         throw std::invalid_argument("--case must be spheric_test2 or dualsphysics");
       const bool dsph = which == "dualsphysics";
@@ -73,7 +64,7 @@ void run_variant(const std::string& variant, const std::string& which, const std
       }
       typename sim_t::parameters p;
       p.h_over_dx = Real(r);
-      p.cells_per_support = int(cps);
+      p.cells_per_support = cps;
       p.eos.c0 = Real(dsph ? 20 * std::sqrt(9.81 * 0.3) : 10 * std::sqrt(9.81 * 0.55 * 2));
       if constexpr (requires { p.viscosity.alpha; }) p.viscosity.alpha = Real(0.1);
       sim_t sim(scene, p);
@@ -95,36 +86,34 @@ void run_variant(const std::string& variant, const std::string& which, const std
 }
 
 int main(int argc, char** argv) try {
-  std::vector<double> dxs = {0.02, 0.015}, ratios = {1.3, 2.0}, cells_per_support = {1};
+  std::vector<double> dxs = {0.02, 0.015}, ratios = {1.3, 2.0};
+  std::vector<int> cells_per_support = {1};
   int warmup = 10, steps = 50;
   std::string out = "dam_break_3d_benchmark.csv", which = "spheric_test2", variant = "base";
   double sediment = 0;
-  const std::string usage =
-      "dam_break_3d_benchmark: throughput of full steps on SPHERIC test 2 (or DualSPHysics' 01_DamBreak)\n"
-      "  --dx a,b                particle spacings (m) [0.02,0.015]\n"
-      "  --h-over-dx 1.3,2.0     smoothing length over spacing [1.3,2.0]\n"
-      "  --cells-per-support 1,2 cells per support radius of the neighbour search [1]\n"
-      "  --steps N --warmup N    timed and untimed steps [50, 10]\n"
-      "  --case spheric_test2|dualsphysics\n"
-      "  --physics base|sps|laminar|no_diffusion|shepard|two_phase|two_phase_no_filter|two_phase_contact|"
-      "two_phase_sps|two_phase_full [base]\n"
-      "  --sediment A            sediment fraction of the water for the two-phase physics, in [0, 0.6) [0]\n"
-      "  --out F                 CSV file [dam_break_3d_benchmark.csv]";
-  for (const auto& [k, v] : twophase_sph_bench::key_value_arguments(argc, argv, usage)) {
-    if (k == "--dx") dxs = parse(v);
-    else if (k == "--h-over-dx") ratios = parse(v);
-    else if (k == "--cells-per-support") cells_per_support = parse(v);
-    else if (k == "--steps") steps = std::stoi(v);
-    else if (k == "--warmup") warmup = std::stoi(v);
-    else if (k == "--out") out = v;
-    else if (k == "--case") which = v;
-    else if (k == "--physics") variant = v;
-    else if (k == "--sediment") sediment = std::stod(v);
-    else throw std::invalid_argument("unknown argument " + k + " (see --help)");
-  }
-  if (!(sediment >= 0 && sediment < 0.6)) throw std::invalid_argument("--sediment must be in [0, 0.6)");
-  for (double k : cells_per_support)
-    if (k != 1 && k != 2) throw std::invalid_argument("--cells-per-support must be a list of 1 and 2");
+  CLI::App app{"dam_break_3d_benchmark: throughput of full steps on SPHERIC test 2 (or DualSPHysics' 01_DamBreak)",
+               "dam_break_3d_benchmark"};
+  examples::set_conventions(app);
+  app.add_option("--dx", dxs, "particle spacings (m), comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::Range(1e-3, 0.5));
+  app.add_option("--h-over-dx", ratios, "smoothing lengths over spacing, comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::Range(1.0, 3.0));
+  app.add_option("--cells-per-support", cells_per_support, "cells per support radius of the neighbour search: 1,2 sweeps it")
+      ->delimiter(',')
+      ->check(CLI::IsMember({1, 2}));
+  app.add_option("--steps", steps, "timed steps")->check(CLI::Range(1, 10000000));
+  app.add_option("--warmup", warmup, "untimed steps before timing")->check(CLI::Range(0, 10000000));
+  app.add_option("--case", which, "the scene")->check(CLI::IsMember({"spheric_test2", "dualsphysics"}));
+  app.add_option("--physics", variant, "the physics variant")
+      ->check(CLI::IsMember({"base", "sps", "laminar", "no_diffusion", "shepard", "two_phase", "two_phase_no_filter",
+                             "two_phase_contact", "two_phase_sps", "two_phase_full"}));
+  examples::add_real(app, "--sediment", sediment, 0.0, 0.599, "sediment fraction of the water for the two-phase physics");
+  app.add_option("--out", out, "CSV file");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
   std::ofstream csv(out);
   if (!csv) throw std::runtime_error("cannot write " + out);
   csv << "case,physics,sediment,N,dx,h_over_dx,backend,card,precision,kernel,steps,sim_time_s,wall_s,particle_steps_per_s,"

@@ -12,6 +12,8 @@
 // warm-up. Output: one CSV row per configuration (see the header line).
 #include <twophase_sph/twophase_sph.hpp>
 
+#include "../../examples/common/options.hpp"
+
 #include <thrust/for_each.h>
 #include <thrust/iterator/counting_iterator.h>
 #include <thrust/reduce.h>
@@ -23,6 +25,7 @@
 #include <fstream>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -44,39 +47,25 @@ struct args {
   std::string out = "neighbour_benchmark.csv";
 };
 
-template <class T>
-std::vector<T> parse_list(const std::string& s) {
-  std::vector<T> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(T(std::stod(item)));
-  return v;
-}
-
-args parse(int argc, char** argv) {
-  args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help") {
-      std::cout << "neighbour_benchmark [--sizes 10000,100000] [--dims 2,3] [--h-over-dx 1.3,2.0] [--repeats 5] "
-                   "[--out file.csv]\n";
-      std::exit(0);
-    }
-    if (i + 1 >= argc) throw std::invalid_argument(k + " needs a value");
-    const std::string v = argv[++i];
-    if (k == "--sizes") a.sizes = parse_list<long>(v);
-    else if (k == "--dims") a.dims = parse_list<int>(v);
-    else if (k == "--h-over-dx") a.h_over_dx = parse_list<double>(v);
-    else if (k == "--repeats") a.repeats = std::stoi(v);
-    else if (k == "--out") a.out = v;
-    else throw std::invalid_argument("unknown argument " + k);
-  }
-  for (long n : a.sizes)
-    if (n < 100 || n > 2000000000L) throw std::invalid_argument("--sizes: each N must be in [100, 2e9]");
-  for (int d : a.dims)
-    if (d != 2 && d != 3) throw std::invalid_argument("--dims: each dimension must be 2 or 3");
-  if (a.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
-  return a;
+/// The command line; nullopt after a valid one, else the exit code (0 after --help, 2 on bad input).
+std::optional<int> parse(int argc, char** argv, args& a) {
+  CLI::App app{"neighbour_benchmark: cost of the neighbour structure (build) and of one neighbour pass", "neighbour_benchmark"};
+  examples::set_conventions(app);
+  std::vector<double> sizes(a.sizes.begin(), a.sizes.end());  // read as reals: 1e6 is a size
+  app.add_option("--sizes", sizes, "particle counts N, comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::Range(100.0, 2e9));
+  app.add_option("--dims", a.dims, "dimensions, comma-separated")->delimiter(',')->check(CLI::IsMember({2, 3}));
+  app.add_option("--h-over-dx", a.h_over_dx, "smoothing lengths over spacing, comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::Range(1.0, 3.0));
+  app.add_option("--repeats", a.repeats, "timed runs per configuration (the median is kept)")->check(CLI::Range(1, 1000));
+  app.add_option("--out", a.out, "CSV file");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return rc;
+  a.sizes.assign(sizes.begin(), sizes.end());
+  return std::nullopt;
 }
 
 template <int Dim, class View>
@@ -209,7 +198,8 @@ void run(long n_target, double h_over_dx, int repeats, std::ostream& csv) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const args a = parse(argc, argv);
+  args a;
+  if (const auto rc = parse(argc, argv, a)) return *rc;
   std::ofstream csv(a.out);
   if (!csv) throw std::runtime_error("cannot write " + a.out);
   csv << "N,dim,backend,card,order,h_over_dx,precision,build_s,build_ns_per_particle,pass_s,pass_ns_per_particle,"

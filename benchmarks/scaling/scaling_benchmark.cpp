@@ -36,6 +36,7 @@
 #include <twophase_sph/simulation.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
+#include "../../examples/common/options.hpp"
 #include "../support/step_timing.hpp"
 
 #include <algorithm>
@@ -44,6 +45,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -61,51 +63,6 @@ using physics_two_phase_full = tps::two_phase<tps::sediment_pressure<c::contact_
 
 namespace {
 
-const char* const usage =
-    "scaling_benchmark: time per full step against the particle count N (2D dam break, 3D SPHERIC test 2)\n"
-    "  --dim LIST        2, 3 or 2,3 (default 2,3)\n"
-    "  --physics LIST    of single_phase, two_phase, two_phase_full (default all three)\n"
-    "  --n-target LIST   approximate particle counts, each in [5000, 1e9] (default 1e4,3e4,1e5,3e5)\n"
-    "  --h-over-dx X     smoothing length over spacing, in [1, 3] (default 1.3)\n"
-    "  --steps N         timed steps, in [1, 1000000] (default 20)\n"
-    "  --warmup N        steps before timing, in [0, 1000000] (default 5)\n"
-    "  --repeats R       timed runs of --steps steps each, the fastest kept, in [1, 100] (default 1)\n"
-    "  --sediment A      sediment fraction in the water of the two-phase runs, in [0, 0.6) (default 0.1)\n"
-    "  --out FILE        CSV output (default scaling_benchmark.csv)\n"
-    "  --dry-run         build the scenes and print N and dx of each configuration; no simulation\n"
-    "  --help            this text\n";
-
-struct bad_argument : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
-
-double number(const std::string& arg, const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end == s.c_str() || *end != '\0' || !std::isfinite(v))
-    throw bad_argument(arg + " needs a number, got '" + s + "'");
-  return v;
-}
-
-int integer(const std::string& arg, const std::string& s, int lo, int hi) {
-  const double v = number(arg, s);
-  if (v != std::floor(v) || v < lo || v > hi)
-    throw bad_argument(arg + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + s + "'");
-  return int(v);
-}
-
-std::vector<std::string> split(const std::string& arg, const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  std::string x;
-  while (std::getline(ss, x, ',')) {
-    if (x.empty()) throw bad_argument(arg + " has an empty entry in '" + s + "'");
-    v.push_back(x);
-  }
-  if (v.empty()) throw bad_argument(arg + " needs at least one value");
-  return v;
-}
-
 struct options {
   std::vector<int> dims = {2, 3};
   std::vector<std::string> physics = {"single_phase", "two_phase", "two_phase_full"};
@@ -116,59 +73,29 @@ struct options {
   bool dry_run = false;
 };
 
-options parse(int argc, char** argv) {
-  options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") {
-      std::cout << usage;
-      std::exit(0);
-    }
-    if (k == "--dry-run") {
-      o.dry_run = true;
-      continue;
-    }
-    if (k != "--dim" && k != "--physics" && k != "--n-target" && k != "--h-over-dx" && k != "--steps" &&
-        k != "--warmup" && k != "--repeats" && k != "--sediment" && k != "--out")
-      throw bad_argument("unknown argument '" + k + "' (see --help)");
-    if (i + 1 >= argc) throw bad_argument(k + " needs a value (see --help)");
-    const std::string v = argv[++i];
-    if (k == "--dim") {
-      o.dims.clear();
-      for (const auto& d : split(k, v)) {
-        if (d != "2" && d != "3") throw bad_argument("--dim must be 2 or 3 (or the list 2,3), got '" + d + "'");
-        o.dims.push_back(d == "2" ? 2 : 3);
-      }
-    } else if (k == "--physics") {
-      o.physics = split(k, v);
-      for (const auto& p : o.physics)
-        if (p != "single_phase" && p != "two_phase" && p != "two_phase_full")
-          throw bad_argument("--physics must be a list of single_phase, two_phase, two_phase_full, got '" + p + "'");
-    } else if (k == "--n-target") {
-      o.n_targets.clear();
-      for (const auto& x : split(k, v)) {
-        const double n = number(k, x);
-        if (!(n >= 5000 && n <= 1e9)) throw bad_argument("--n-target: each count must be in [5000, 1e9], got '" + x + "'");
-        o.n_targets.push_back(n);
-      }
-    } else if (k == "--h-over-dx") {
-      o.h_over_dx = number(k, v);
-      if (!(o.h_over_dx >= 1 && o.h_over_dx <= 3)) throw bad_argument("--h-over-dx must be in [1, 3], got '" + v + "'");
-    } else if (k == "--steps") {
-      o.steps = integer(k, v, 1, 1000000);
-    } else if (k == "--warmup") {
-      o.warmup = integer(k, v, 0, 1000000);
-    } else if (k == "--repeats") {
-      o.repeats = integer(k, v, 1, 100);
-    } else if (k == "--sediment") {
-      o.sediment = number(k, v);
-      if (!(o.sediment >= 0 && o.sediment < 0.6)) throw bad_argument("--sediment must be in [0, 0.6), got '" + v + "'");
-    } else {
-      if (v.empty()) throw bad_argument("--out needs a file name");
-      o.out = v;
-    }
-  }
-  return o;
+/// The command line; nullopt after a valid one, else the exit code (0 after --help, 2 on bad input).
+std::optional<int> parse(int argc, char** argv, options& o) {
+  CLI::App app{"scaling_benchmark: time per full step against the particle count N (2D dam break, 3D SPHERIC test 2)",
+               "scaling_benchmark"};
+  examples::set_conventions(app);
+  app.add_option("--dim", o.dims, "dimensions: 2, 3 or 2,3")->delimiter(',')->check(CLI::IsMember({2, 3}));
+  app.add_option("--physics", o.physics, "physics, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"single_phase", "two_phase", "two_phase_full"}));
+  app.add_option("--n-target", o.n_targets, "approximate particle counts, comma-separated")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::Range(5000.0, 1e9));
+  examples::add_real(app, "--h-over-dx", o.h_over_dx, 1.0, 3.0, "smoothing length over spacing");
+  app.add_option("--steps", o.steps, "timed steps")->check(CLI::Range(1, 1000000));
+  app.add_option("--warmup", o.warmup, "steps before timing")->check(CLI::Range(0, 1000000));
+  app.add_option("--repeats", o.repeats, "timed runs of --steps steps each, the fastest kept")->check(CLI::Range(1, 100));
+  examples::add_real(app, "--sediment", o.sediment, 0.0, 0.599, "sediment fraction in the water of the two-phase runs");
+  app.add_option("--out", o.out, "CSV output")->check([](const std::string& v) {
+    return v.empty() ? std::string("needs a file name") : std::string();
+  });
+  app.add_flag("--dry-run", o.dry_run, "build the scenes and print N and dx of each configuration; no simulation");
+  return examples::parse_command_line(app, argc, argv);
 }
 
 // The scenes: column height H (for c0) and the builder.
@@ -296,12 +223,7 @@ void run_dim(const options& o, std::ostream& csv, int& index, int total) {
 
 int main(int argc, char** argv) {
   options o;
-  try {
-    o = parse(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "scaling_benchmark: error: " << e.what() << "\n";
-    return 2;
-  }
+  if (const auto rc = parse(argc, argv, o)) return *rc;
   try {
     std::ofstream csv;
     if (!o.dry_run) csv.open(o.out);

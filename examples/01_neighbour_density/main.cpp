@@ -5,12 +5,16 @@
 // cell, reorder, cell ranges) and computes the SPH density of every particle by the kernel sum
 // ρ_a = Σ_b m_b W_ab. It writes
 //   OUT/particles.csv   x, y, kind, density, neighbours of every particle
-//   OUT/density.png     the particles coloured by their SPH density
 //   OUT/summary.json    counts, timing and the density statistics of interior water particles
+//   OUT/config.toml     every option's effective value: rerun it with --config config.toml
+//   OUT/neighbour_density.xdmf + neighbour_density_000000.h5   (with HDF5) the particles with
+//                       density, kind and neighbour count, for ParaView or the picture:
+//                       PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo OUT --field density
 // Inside the water the sum reproduces ρ0 = 1000 kg/m³ to the kernel's lattice error; near the free
 // surface it falls (missing neighbours), which is why SPH codes evolve density by continuity.
-#include <twophase_sph/io/png_writer.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
+#include "../common/options.hpp"
+
+#include <twophase_sph/io/snapshot_writer.hpp>
 #include <twophase_sph/twophase_sph.hpp>
 
 #include <thrust/for_each.h>
@@ -41,49 +45,8 @@ using kernel_t = config::kernel<Dim, Real>;
 struct options {
   double dx = 0.01;
   double h_over_dx = 1.3;
-  std::filesystem::path out = "results/neighbour_density";
+  std::string out = "results/neighbour_density";
 };
-
-void usage() {
-  std::cout << "neighbour_density: SPH density by kernel summation over a 2D tank (twophase_sph demo)\n"
-               "  --dx D          particle spacing in m, 0 < D <= 0.1 (default 0.01: ~24k particles)\n"
-               "  --h-over-dx R   smoothing length over spacing, 1 <= R <= 3 (default 1.3)\n"
-               "  --out DIR       output folder (default results/neighbour_density)\n"
-               "  --help          this text\n";
-}
-
-options parse(int argc, char** argv) {
-  options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    auto number = [&](const std::string& s) {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end != '\0') throw std::invalid_argument(a + " needs a number, got '" + s + "'");
-      return v;
-    };
-    if (a == "--help" || a == "-h") {
-      usage();
-      std::exit(0);
-    } else if (a == "--dx") {
-      o.dx = number(value());
-    } else if (a == "--h-over-dx") {
-      o.h_over_dx = number(value());
-    } else if (a == "--out") {
-      o.out = value();
-    } else {
-      throw std::invalid_argument("unknown argument '" + a + "' (see --help)");
-    }
-  }
-  if (!(o.dx > 0 && o.dx <= 0.1)) throw std::invalid_argument("--dx must be in (0, 0.1] m, got " + std::to_string(o.dx));
-  if (!(o.h_over_dx >= 1 && o.h_over_dx <= 3))
-    throw std::invalid_argument("--h-over-dx must be in [1, 3], got " + std::to_string(o.h_over_dx));
-  return o;
-}
 
 /// ρ_a = Σ_b m_b W_ab and the neighbour count, for every particle.
 template <class View>
@@ -108,7 +71,15 @@ struct density_sum {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const options opt = parse(argc, argv);
+  options opt;
+  CLI::App app{"neighbour_density: SPH density by kernel summation over a 2D tank", "neighbour_density"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--dx", opt.dx, 0.0, 0.1, "particle spacing (m); 0.01: ~24k particles")
+      ->check(CLI::PositiveNumber);
+  examples::add_real(app, "--h-over-dx", opt.h_over_dx, 1.0, 3.0, "smoothing length over spacing");
+  app.add_option("--out", opt.out, "output folder");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
+  const std::filesystem::path out_dir(opt.out);
   const Real rho0 = 1000, dx = opt.dx, h = opt.h_over_dx * dx;
   const double tank_w = 4.0, tank_h = 3.0, water_w = 1.0, water_h = 2.0;
   const int layers = 3;
@@ -163,13 +134,15 @@ int main(int argc, char** argv) try {
   // --- results ---------------------------------------------------------------------------------
   host.assign(particles);
   const thrust::host_vector<int> nb(neighbours);
-  std::filesystem::create_directories(opt.out);
+  std::filesystem::create_directories(out_dir);
+  std::cout << "effective configuration in " << examples::write_configuration(app, out_dir).string()
+            << " (rerun with --config)\n";
   std::vector<double> x(n), y(n), rho(n);
   double interior_min = 1e300, interior_max = -1e300, interior_sum = 0;
   int interior = 0;
   {
-    std::ofstream csv(opt.out / "particles.csv");
-    if (!csv) throw std::runtime_error("cannot write " + (opt.out / "particles.csv").string());
+    std::ofstream csv(out_dir / "particles.csv");
+    if (!csv) throw std::runtime_error("cannot write " + (out_dir / "particles.csv").string());
     csv << "x,y,kind,density,neighbours\n";
     for (int i = 0; i < n; ++i) {
       x[i] = host.component<f::position>(0)[i];
@@ -185,27 +158,49 @@ int main(int argc, char** argv) try {
       }
     }
   }
-  tps::io::scatter_plot_options po;
-  po.width = 1200;
-  po.height = 800;
-  po.marker_radius = dx >= 0.02 ? 2 : 1;
-  po.value_min = 0.5 * rho0;
-  po.value_max = 1.02 * rho0;
-  po.title = "SPH density sum (kg/m3), water column and walls";
-  tps::io::write_png(opt.out / "density.png", tps::io::scatter_plot(x, y, rho, po));
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
   {
-    std::ofstream js(opt.out / "summary.json");
-    js << "{\n  \"particles\": " << n << ",\n  \"dx\": " << dx << ",\n  \"h_over_dx\": " << opt.h_over_dx
-       << ",\n  \"kernel\": \"" << kernel_t::name << "\",\n  \"device_system\": \"" << tps::device_system_name()
-       << "\",\n  \"build_seconds\": " << build_s << ",\n  \"density_pass_seconds\": " << pass_s
-       << ",\n  \"interior_particles\": " << interior << ",\n  \"interior_density_mean\": " << interior_sum / interior
-       << ",\n  \"interior_density_min\": " << interior_min << ",\n  \"interior_density_max\": " << interior_max << "\n}\n";
+    std::vector<Real> xy(2 * static_cast<std::size_t>(n));
+    std::vector<std::uint8_t> kind(static_cast<std::size_t>(n));
+    std::vector<std::uint32_t> count(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      xy[2 * i] = x[i], xy[2 * i + 1] = y[i];
+      kind[i] = host.component<f::kind>()[i];
+      count[i] = std::uint32_t(nb[i]);
+    }
+    tps::io::snapshot_series series(out_dir, "neighbour_density");
+    series.set_run_attributes(examples::run_attributes(app, "neighbour_density", std::string(kernel_t::name) + " density sum, double"));
+    series.write(0.0, 0, std::size_t(n), Dim, std::span<const Real>(xy),
+                 {tps::io::snapshot_field::scalar("density", rho, "kg/m^3"),
+                  tps::io::snapshot_field::scalar("kind", kind, "1"),
+                  tps::io::snapshot_field::scalar("neighbours", count, "1")});
+  }
+#endif
+  {
+    nlohmann::ordered_json js;
+    js["particles"] = n;
+    js["dx"] = double(dx);
+    js["h_over_dx"] = opt.h_over_dx;
+    js["kernel"] = kernel_t::name;
+    js["device_system"] = tps::device_system_name();
+    js["build_seconds"] = build_s;
+    js["density_pass_seconds"] = pass_s;
+    js["interior_particles"] = interior;
+    const std::string none = "no interior water particle (dx too coarse for the column)";
+    examples::put_number(js, "interior_density_mean", interior > 0 ? interior_sum / interior : std::nan(""), none);
+    examples::put_number(js, "interior_density_min", interior > 0 ? interior_min : std::nan(""), none);
+    examples::put_number(js, "interior_density_max", interior > 0 ? interior_max : std::nan(""), none);
+    examples::write_json(out_dir / "summary.json", js);
   }
   std::printf("cell list build %.3f ms, density pass %.3f ms\n", build_s * 1e3, pass_s * 1e3);
   std::printf("interior water density: mean %.3f, min %.3f, max %.3f kg/m3 (rho0 = %.0f)\n", interior_sum / interior,
               interior_min, interior_max, rho0);
-  std::cout << "wrote " << (opt.out / "particles.csv").string() << ", " << (opt.out / "density.png").string() << ", "
-            << (opt.out / "summary.json").string() << "\n";
+  std::cout << "wrote " << (out_dir / "particles.csv").string() << ", " << (out_dir / "summary.json").string()
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+            << ", neighbour_density.xdmf"
+#endif
+            << "\n";
+  examples::print_plot_hint(out_dir, examples::frames_of_this_build, "--field density");
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "neighbour_density: error: " << e.what() << "\n";

@@ -5,30 +5,28 @@
 // Writes into --out:
 //   front.csv          t, surge-front position x_f (leading fluid particle), T = t sqrt(2g/a),
 //                      Z = x_f / a, kinetic energy, fluid mass
-//   frame_NNNN.png     particles coloured by speed at every --output-every
-//   front.png          Z against T (simulation: dark; the columns of the run only)
 //   summary.json       parameters, particles, steps, wall time, particle-steps per second
-//   dam_break.xdmf + dam_break_NNNNNN.h5   (with HDF5) the particles at every --output-every:
-//                      open dam_break.xdmf in ParaView (Xdmf3ReaderS) as a time series
+//   config.toml        every option's effective value: rerun it with --config config.toml
+//   dam_break.xdmf + dam_break_NNNNNN.h5   (with HDF5) the particles at every --output-every,
+//                      with units and the run's parameters as attributes: open dam_break.xdmf in
+//                      ParaView (Xdmf3ReaderS) as a time series
 //   checkpoint.h5      (with HDF5) the full state at the end, for --restart
+// Pictures (frames coloured by speed, an animation, the front against Martin & Moyce):
+//   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out>
 // Run with --help for the parameters. A blow-up stops the run with a diagnostic; the snapshots
 // already written stay valid (each is written to a temporary file and renamed).
-#include "../common/cli.hpp"
+#include "../common/options.hpp"
 
-#include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/io/simulation_io.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <vector>
 
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
@@ -37,46 +35,26 @@ namespace {
 using Real = float;
 using physics = tps::single_phase<>;  // Wendland C2, artificial viscosity, Fourtakas δ-SPH, predictor-corrector
 using sim_t = tps::simulation<2, Real, physics>;
-
-void write_frame(const sim_t& sim, const std::filesystem::path& file, double x_max, double z_max) {
-  const auto h = sim.host_copy();
-  std::vector<double> x, z, speed;
-  for (int i = 0; i < h.size(); ++i) {
-    x.push_back(h.component<f::position>(0)[i]);
-    z.push_back(h.component<f::position>(1)[i]);
-    const double u = h.component<f::velocity>(0)[i], w = h.component<f::velocity>(1)[i];
-    speed.push_back(h.component<f::kind>()[i] == 0 ? std::sqrt(u * u + w * w) : -1.0);
-  }
-  tps::io::scatter_plot_options o;
-  o.width = 1000;
-  o.height = 560;
-  o.x_min = -0.03, o.x_max = x_max, o.y_min = -0.03, o.y_max = z_max;
-  o.value_min = 0, o.value_max = 2.5;
-  o.marker_radius = 2;
-  char title[128];
-  std::snprintf(title, sizeof title, "dam break  t = %.3f s  speed (m/s)", double(sim.time()));
-  o.title = title;
-  tps::io::write_png(file, tps::io::scatter_plot(x, z, speed, o));
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
   double dx = 0.0073 / 2, t_end = 0.4, output_every = 0.05, h_over_dx = 1.3, cfl = 0.2, alpha = 0.1;
   double a = 0.146, height = 0.292, tank = 0.584;
   std::string out = "results/dam_break_2d", restart = "";
-  examples::cli cli("dam_break_2d", "2D dam break (Koshizuka & Oka 1996 geometry), WCSPH");
-  cli.real("dx", dx, 1e-4, 0.05, "particle spacing (m)");
-  cli.real("t-end", t_end, 0.0, 20.0, "simulated time (s)");
-  cli.real("output-every", output_every, 1e-3, 10.0, "time between frames (s)");
-  cli.real("h-over-dx", h_over_dx, 1.0, 3.0, "smoothing length over spacing");
-  cli.real("cfl", cfl, 0.01, 1.0, "Courant factor");
-  cli.real("alpha", alpha, 0.0, 1.0, "artificial viscosity coefficient");
-  cli.real("column-width", a, 0.01, 10.0, "water column width a (m)");
-  cli.real("column-height", height, 0.01, 10.0, "water column height (m)");
-  cli.real("tank-length", tank, 0.02, 50.0, "tank length (m)");
-  cli.text("out", out, "output folder");
-  cli.text("restart", restart, "continue from this checkpoint file (needs HDF5)");
-  cli.parse(argc, argv);
+  CLI::App app{"dam_break_2d: 2D dam break (Koshizuka & Oka 1996 geometry), WCSPH", "dam_break_2d"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--dx", dx, 1e-4, 0.05, "particle spacing (m)");
+  examples::add_real(app, "--t-end", t_end, 0.0, 20.0, "simulated time (s)");
+  examples::add_real(app, "--output-every", output_every, 1e-3, 10.0, "time between snapshots (s)");
+  examples::add_real(app, "--h-over-dx", h_over_dx, 1.0, 3.0, "smoothing length over spacing");
+  examples::add_real(app, "--cfl", cfl, 0.01, 1.0, "Courant factor");
+  examples::add_real(app, "--alpha", alpha, 0.0, 1.0, "artificial viscosity coefficient");
+  examples::add_real(app, "--column-width", a, 0.01, 10.0, "water column width a (m)");
+  examples::add_real(app, "--column-height", height, 0.01, 10.0, "water column height (m)");
+  examples::add_real(app, "--tank-length", tank, 0.02, 50.0, "tank length (m)");
+  app.add_option("--out", out, "output folder");
+  app.add_option("--restart", restart, "continue from this checkpoint file (needs HDF5)");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
 
   tps::scenes::tank_geometry<Real> g;
   g.tank_length = Real(tank), g.tank_height = Real(std::max(tank, 1.5 * height));
@@ -90,6 +68,8 @@ int main(int argc, char** argv) try {
   const std::string configuration = "dam_break_2d/single_phase<>/float";
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
+  std::cout << "effective configuration in " << examples::write_configuration(app, dir).string()
+            << " (rerun with --config)\n";
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   auto make_sim = [&]() {
     if (restart.empty()) return sim_t(scene, p);
@@ -101,6 +81,7 @@ int main(int argc, char** argv) try {
   tps::io::snapshot_series series(dir, "dam_break",
                                   restart.empty() ? tps::io::snapshot_series::open_mode::truncate : tps::io::snapshot_series::open_mode::resume);
   if (!restart.empty()) series.discard_after(double(sim.time()));
+  series.set_run_attributes(examples::run_attributes(app, "dam_break_2d", "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float"));
 #else
   if (!restart.empty()) throw std::invalid_argument("--restart needs a build with HDF5");
   sim_t sim(scene, p);
@@ -113,7 +94,6 @@ int main(int argc, char** argv) try {
             << " water), dx = " << dx << " m, c0 = " << p.eos.c0 << " m/s, device system " << tps::device_system_name()
             << " on " << tps::device_name() << "\n";
   tps::io::progress_reporter progress(scene.size(), t_end);
-  std::vector<double> T, Z;
   double next_frame = 0, next_row = 0;
   int frame = 0;
   auto observe = [&](const sim_t& s) {
@@ -122,17 +102,12 @@ int main(int argc, char** argv) try {
       const double front = o.front;
       csv << s.time() << ',' << front << ',' << s.time() * tscale << ',' << front / a << ',' << o.kinetic_energy << ','
           << o.mass << '\n';
-      T.push_back(s.time() * tscale);
-      Z.push_back(front / a);
       next_row += 0.005;
     }
     if (s.time() + 1e-12 >= next_frame) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%04d.png", int(std::lround(s.time() / output_every)));
-      ++frame;
-      write_frame(s, dir / name, tank + 0.03, 1.2 * height);
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
       tps::io::write_snapshot(series, s);
+      ++frame;
 #endif
       next_frame += output_every;
     }
@@ -151,19 +126,20 @@ int main(int argc, char** argv) try {
   progress.update(sim.time(), sim.step_count(), sim.last_dt(), true);
   const double wall = progress.wall_seconds();
 
-  tps::io::scatter_plot_options po;
-  po.title = "surge front Z = x/a against T = t sqrt(2g/a)";
-  po.marker_radius = 2;
-  po.value_min = 0, po.value_max = 1;
-  std::vector<double> zero(T.size(), 0.2);
-  tps::io::write_png(dir / "front.png", tps::io::scatter_plot(T, Z, zero, po));
-  std::ofstream js(dir / "summary.json");
-  js << "{\n  \"particles\": " << scene.size() << ",\n  \"dx\": " << dx << ",\n  \"h_over_dx\": " << h_over_dx
-     << ",\n  \"steps\": " << sim.step_count() << ",\n  \"t_end\": " << sim.time() << ",\n  \"wall_seconds\": " << wall
-     << ",\n  \"particle_steps_per_second\": " << double(scene.size()) * double(sim.step_count()) / wall
-     << ",\n  \"device_system\": \"" << tps::device_system_name() << "\"\n}\n";
-  std::cout << "wrote " << (dir / "front.csv").string() << ", " << frame << " frames, front.png, summary.json in " << dir.string()
-            << "\n";
+  nlohmann::ordered_json js;
+  js["particles"] = scene.size();
+  js["dx"] = dx;
+  js["h_over_dx"] = h_over_dx;
+  js["steps"] = sim.step_count();
+  js["t_end"] = double(sim.time());
+  examples::put_number(js, "wall_seconds", wall, "no wall time measured");
+  examples::put_number(js, "particle_steps_per_second", double(scene.size()) * double(sim.step_count()) / wall,
+                       "no steps or no measurable wall time");
+  js["device_system"] = tps::device_system_name();
+  examples::write_json(dir / "summary.json", js);
+  std::cout << "wrote " << (dir / "front.csv").string() << ", " << frame << " snapshots, summary.json, config.toml in "
+            << dir.string() << "\n";
+  examples::print_plot_hint(dir, examples::frames_of_this_build, "--field velocity --reference tests/data/martin_moyce_1952_surge_front.csv");
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "dam_break_2d: error: " << e.what() << "\n";

@@ -6,15 +6,18 @@
 //   heights.csv    t, water height at gauges H2 (x = 0.992 m) and H4 (x = 2.638 m) on the tank's
 //                  centre line, and the measured heights (tests/data/kleefsman_2005_heights.csv,
 //                  when --data points to it), interpolated to the same t
-//   side_NNNN.png  side view (x, z) of the water coloured by speed, every --output-every
 //   summary.json   particles, steps, wall time, particle-steps/s, RMS height errors against the data
+//   config.toml    every option's effective value: rerun it with --config config.toml
+//   spheric_test2.xdmf + spheric_test2_NNNNNN.h5   (with HDF5) the particles every --output-every,
+//                  with units and the run's parameters as attributes (ParaView: Xdmf3ReaderS)
+// Pictures (frames, an animation, the gauge heights against the data):
+//   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out>
 // Height at a gauge: the highest water particle within h (horizontally) of the gauge line, + dx/2.
 // The gauge x positions of the public sources differ by 0.032 m (tests/data/README.md).
-#include "../common/cli.hpp"
+#include "../common/options.hpp"
 
-#include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
+#include <twophase_sph/io/simulation_io.hpp>
 #include <twophase_sph/physics/single_phase.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
@@ -85,15 +88,16 @@ double gauge(const sim_t::host_set& h, double x, double y, double radius, double
 int main(int argc, char** argv) try {
   double dx = 0.02, t_end = 6.0, output_every = 0.25, h_over_dx = 1.3, alpha = 0.1;
   std::string out = "results/spheric_test2_3d", data = "";
-  examples::cli cli("spheric_test2_3d", "SPHERIC test 2: 3D dam break on a box (Kleefsman et al. 2005)");
-  cli.real("dx", dx, 0.002, 0.1, "particle spacing (m)");
-  cli.real("t-end", t_end, 0.0, 20.0, "simulated time (s)");
-  cli.real("output-every", output_every, 0.005, 10.0, "time between side views (s)");
-  cli.real("h-over-dx", h_over_dx, 1.0, 3.0, "smoothing length over spacing");
-  cli.real("alpha", alpha, 0.0, 1.0, "artificial viscosity coefficient");
-  cli.text("data", data, "measured heights CSV (tests/data/kleefsman_2005_heights.csv)");
-  cli.text("out", out, "output folder");
-  cli.parse(argc, argv);
+  CLI::App app{"spheric_test2_3d: SPHERIC test 2, 3D dam break on a box (Kleefsman et al. 2005)", "spheric_test2_3d"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--dx", dx, 0.002, 0.1, "particle spacing (m)");
+  examples::add_real(app, "--t-end", t_end, 0.0, 20.0, "simulated time (s)");
+  examples::add_real(app, "--output-every", output_every, 0.005, 10.0, "time between snapshots (s)");
+  examples::add_real(app, "--h-over-dx", h_over_dx, 1.0, 3.0, "smoothing length over spacing");
+  examples::add_real(app, "--alpha", alpha, 0.0, 1.0, "artificial viscosity coefficient");
+  app.add_option("--data", data, "measured heights CSV (tests/data/kleefsman_2005_heights.csv)");
+  app.add_option("--out", out, "output folder");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
 
   const auto scene = tps::scenes::spheric_test2<Real>(Real(dx));
   sim_t::parameters p;
@@ -104,7 +108,14 @@ int main(int argc, char** argv) try {
   const measured m = read_measured(data);
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
+  std::cout << "effective configuration in " << examples::write_configuration(app, dir).string()
+            << " (rerun with --config)\n";
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+  tps::io::snapshot_series series(dir, "spheric_test2", tps::io::snapshot_series::open_mode::truncate);
+  series.set_run_attributes(examples::run_attributes(app, "spheric_test2_3d", "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float"));
+#endif
   std::ofstream csv(dir / "heights.csv");
+  if (!csv) throw std::runtime_error("cannot write " + (dir / "heights.csv").string());
   csv << "t,H2_sph,H4_sph,H2_measured,H4_measured\n";
   std::cout << "spheric_test2_3d: " << scene.size() << " particles (" << scene.count(f::particle_kind::fluid)
             << " water), dx = " << dx << " m, device system " << tps::device_system_name() << " on "
@@ -134,23 +145,10 @@ int main(int argc, char** argv) try {
       next_row += 0.01;
     }
     if (pic) {
-      std::vector<double> x, z, speed;
-      for (int i = 0; i < h.size(); ++i) {
-        if (h.component<f::kind>()[i] != 0) continue;
-        x.push_back(h.component<f::position>(0)[i]);
-        z.push_back(h.component<f::position>(2)[i]);
-        const double u = h.component<f::velocity>(0)[i], v = h.component<f::velocity>(1)[i], w = h.component<f::velocity>(2)[i];
-        speed.push_back(std::sqrt(u * u + v * v + w * w));
-      }
-      tps::io::scatter_plot_options o;
-      o.width = 1100, o.height = 420, o.x_min = 0, o.x_max = 3.22, o.y_min = 0, o.y_max = 1.0;
-      o.value_min = 0, o.value_max = 4;
-      char title[96];
-      std::snprintf(title, sizeof title, "SPHERIC test 2  t = %.2f s  speed (m/s), side view", double(s.time()));
-      o.title = title;
-      char name[32];
-      std::snprintf(name, sizeof name, "side_%04d.png", frame++);
-      tps::io::write_png(dir / name, tps::io::scatter_plot(x, z, speed, o));
+#if defined(TWOPHASE_SPH_HAVE_HDF5)
+      tps::io::write_snapshot(series, s);
+      ++frame;
+#endif
       next_frame += output_every;
     }
   };
@@ -158,18 +156,26 @@ int main(int argc, char** argv) try {
   sim.run_until(Real(t_end), observe);
   progress.update(sim.time(), sim.step_count(), sim.last_dt(), true);
   const double wall = progress.wall_seconds();
-  std::ofstream js(dir / "summary.json");
-  js << "{\n  \"particles\": " << scene.size() << ",\n  \"dx\": " << dx << ",\n  \"h_over_dx\": " << h_over_dx
-     << ",\n  \"steps\": " << sim.step_count() << ",\n  \"t_end\": " << sim.time() << ",\n  \"wall_seconds\": " << wall
-     << ",\n  \"particle_steps_per_second\": " << double(scene.size()) * double(sim.step_count()) / wall
-     << ",\n  \"height_samples_compared\": " << compared;
-  if (compared > 0)
-    js << ",\n  \"rms_error_H2_m\": " << std::sqrt(se2 / compared) << ",\n  \"rms_error_H4_m\": " << std::sqrt(se4 / compared);
-  js << "\n}\n";
-  std::cout << "wrote " << rows << " height rows, " << frame << " side views in " << dir.string() << "\n";
+  nlohmann::ordered_json js;
+  js["particles"] = scene.size();
+  js["dx"] = dx;
+  js["h_over_dx"] = h_over_dx;
+  js["steps"] = sim.step_count();
+  js["t_end"] = double(sim.time());
+  examples::put_number(js, "wall_seconds", wall, "no wall time measured");
+  examples::put_number(js, "particle_steps_per_second", double(scene.size()) * double(sim.step_count()) / wall,
+                       "no steps or no measurable wall time");
+  js["height_samples_compared"] = compared;
+  const std::string no_data = "no measured height at the run's sample times (give --data, run past t = 0)";
+  examples::put_number(js, "rms_error_H2_m", compared > 0 ? std::sqrt(se2 / compared) : std::nan(""), no_data);
+  examples::put_number(js, "rms_error_H4_m", compared > 0 ? std::sqrt(se4 / compared) : std::nan(""), no_data);
+  js["device_system"] = tps::device_system_name();
+  examples::write_json(dir / "summary.json", js);
+  std::cout << "wrote " << rows << " height rows, " << frame << " snapshots, summary.json, config.toml in " << dir.string() << "\n";
   if (compared > 0)
     std::printf("RMS height error against the measurements: H2 %.4f m, H4 %.4f m (%d samples)\n", std::sqrt(se2 / compared),
                 std::sqrt(se4 / compared), compared);
+  examples::print_plot_hint(dir, examples::frames_of_this_build, "--field velocity");
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "spheric_test2_3d: error: " << e.what() << "\n";

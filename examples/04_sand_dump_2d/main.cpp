@@ -7,20 +7,20 @@
 //   cloud.csv          t, cloud front depth (lowest point with α_s ≥ 1 % of α_s0), sediment
 //                      centroid x and z, cloud half-width (2 σ_x), largest α_s, Σ V_s, water
 //                      mass, kinetic energy, free-surface height
-//   frame_NNNN.png     particles coloured by α_s at every --output-every
-//   cloud.png          front depth below the block's top against time
 //   summary.json       parameters, particles, steps, wall time, particle-steps per second,
 //                      relative sediment-volume change
-//   sand_dump.xdmf + sand_dump_NNNNNN.h5   (with HDF5) α_s, u_f, u_s, p, ρ_f at every frame:
-//                      open sand_dump.xdmf in ParaView (Xdmf3ReaderS) as a time series
+//   config.toml        every option's effective value: rerun it with --config config.toml
+//   sand_dump.xdmf + sand_dump_NNNNNN.h5   (with HDF5) α_s, u_f, u_s, p, ρ_f at every
+//                      --output-every, with units and the run's parameters as attributes: open
+//                      sand_dump.xdmf in ParaView (Xdmf3ReaderS) as a time series
+// Pictures (frames coloured by α_s, an animation, cloud.png from cloud.csv):
+//   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out>
 // Run with --help for the parameters. A blow-up stops the run with a diagnostic; the snapshots
 // already written stay valid.
-#include "../common/cli.hpp"
+#include "../common/options.hpp"
 
 #include <twophase_sph/closures/sediment/hindered_settling.hpp>
-#include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/io/simulation_io.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
@@ -62,48 +62,31 @@ cloud_state measure_cloud(const sim_t::host_set& h, double alpha0) {
   return c;
 }
 
-void write_frame(const sim_t& sim, const std::filesystem::path& file, const tps::scenes::sand_dump_geometry& g) {
-  const auto h = sim.host_copy();
-  std::vector<double> x, z, a;
-  for (int i = 0; i < h.size(); ++i) {
-    x.push_back(h.component<f::position>(0)[i]);
-    z.push_back(h.component<f::position>(1)[i]);
-    a.push_back(h.component<f::kind>()[i] == 0 ? double(h.component<f::sediment_fraction>()[i]) : -1.0);
-  }
-  tps::io::scatter_plot_options o;
-  o.width = 900;
-  o.height = int(900 * (g.tank_height + 0.03) / (g.tank_length + 0.06));
-  o.x_min = -0.03, o.x_max = g.tank_length + 0.03, o.y_min = -0.03, o.y_max = g.tank_height;
-  o.value_min = 0, o.value_max = g.alpha0 * 0.5;
-  o.marker_radius = 2;
-  char title[128];
-  std::snprintf(title, sizeof title, "sand dump  t = %.3f s  sediment fraction", double(sim.time()));
-  o.title = title;
-  tps::io::write_png(file, tps::io::scatter_plot(x, z, a, o));
-}
 }  // namespace
 
 int main(int argc, char** argv) try {
   tps::scenes::sand_dump_geometry g;
   double t_end = 0.6, output_every = 0.05, h_over_dx = 1.3, cfl = 0.2, alpha = 0.05, grain = 3e-4, omega = 0;
   std::string out = "results/sand_dump_2d";
-  examples::cli cli("sand_dump_2d", "a block of sand-water mixture released under the surface of a tank (2-D)");
-  cli.real("dx", g.dx, 1e-3, 0.02, "particle spacing (m)");
-  cli.real("t-end", t_end, 0.0, 30.0, "simulated time (s)");
-  cli.real("output-every", output_every, 1e-3, 10.0, "time between frames (s)");
-  cli.real("alpha0", g.alpha0, 0.01, 0.59, "sediment fraction in the block");
-  cli.real("grain-size", grain, 1e-5, 5e-3, "grain diameter (m); settling velocity by Cheng (1997)");
-  cli.real("omega-s", omega, 0.0, 1.0, "settling velocity (m/s); 0: from --grain-size");
-  cli.real("rho-s", g.rho_s, 1001.0, 8000.0, "grain density (kg/m3)");
-  cli.real("block-width", g.block_width, 0.005, 1.0, "block width (m)");
-  cli.real("block-height", g.block_height, 0.005, 1.0, "block height (m)");
-  cli.real("water-depth", g.water_depth, 0.05, 5.0, "water depth (m)");
-  cli.real("tank-length", g.tank_length, 0.05, 20.0, "tank length (m)");
-  cli.real("h-over-dx", h_over_dx, 1.0, 3.0, "smoothing length over spacing");
-  cli.real("cfl", cfl, 0.01, 1.0, "Courant factor");
-  cli.real("alpha", alpha, 0.0, 1.0, "artificial viscosity coefficient (water)");
-  cli.text("out", out, "output folder");
-  cli.parse(argc, argv);
+  CLI::App app{"sand_dump_2d: a block of sand-water mixture released under the surface of a tank (2-D)",
+               "sand_dump_2d"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--dx", g.dx, 1e-3, 0.02, "particle spacing (m)");
+  examples::add_real(app, "--t-end", t_end, 0.0, 30.0, "simulated time (s)");
+  examples::add_real(app, "--output-every", output_every, 1e-3, 10.0, "time between snapshots (s)");
+  examples::add_real(app, "--alpha0", g.alpha0, 0.01, 0.59, "sediment fraction in the block");
+  examples::add_real(app, "--grain-size", grain, 1e-5, 5e-3, "grain diameter (m); settling velocity by Cheng (1997)");
+  examples::add_real(app, "--omega-s", omega, 0.0, 1.0, "settling velocity (m/s); 0: from --grain-size");
+  examples::add_real(app, "--rho-s", g.rho_s, 1001.0, 8000.0, "grain density (kg/m3)");
+  examples::add_real(app, "--block-width", g.block_width, 0.005, 1.0, "block width (m)");
+  examples::add_real(app, "--block-height", g.block_height, 0.005, 1.0, "block height (m)");
+  examples::add_real(app, "--water-depth", g.water_depth, 0.05, 5.0, "water depth (m)");
+  examples::add_real(app, "--tank-length", g.tank_length, 0.05, 20.0, "tank length (m)");
+  examples::add_real(app, "--h-over-dx", h_over_dx, 1.0, 3.0, "smoothing length over spacing");
+  examples::add_real(app, "--cfl", cfl, 0.01, 1.0, "Courant factor");
+  examples::add_real(app, "--alpha", alpha, 0.0, 1.0, "artificial viscosity coefficient (water)");
+  app.add_option("--out", out, "output folder");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
   g.block_top = g.water_depth - 2 * g.dx;
   g.tank_height = g.water_depth * 1.25;
   if (omega == 0) omega = tps::closures::settling_velocity_cheng(grain, g.rho_s);
@@ -119,8 +102,13 @@ int main(int argc, char** argv) try {
   sim_t sim(scene, p);
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
+  std::cout << "effective configuration in " << examples::write_configuration(app, dir).string()
+            << " (rerun with --config)\n";
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   tps::io::snapshot_series series(dir, "sand_dump", tps::io::snapshot_series::open_mode::truncate);
+  auto attributes = examples::run_attributes(app, "sand_dump_2d", "two_phase<> (mixture EOS, hindered-settling drag, mixture Shepard filter, dynamic boundaries), float");
+  attributes["omega_s"] = std::to_string(omega);
+  series.set_run_attributes(attributes);
 #endif
   std::ofstream csv(dir / "cloud.csv");
   if (!csv) throw std::runtime_error("cannot write " + (dir / "cloud.csv").string());
@@ -131,7 +119,6 @@ int main(int argc, char** argv) try {
             << tps::device_system_name() << " on " << tps::device_name() << "\n";
   const double v0 = sim.observe().sediment_volume;
   tps::io::progress_reporter progress(scene.size(), t_end);
-  std::vector<double> T, D;
   double next_frame = 0, next_row = 0;
   int frame = 0;
   auto observe = [&](const sim_t& s) {
@@ -140,16 +127,12 @@ int main(int argc, char** argv) try {
       const auto c = measure_cloud(s.host_copy(), g.alpha0);
       csv << s.time() << ',' << c.front << ',' << c.cx << ',' << c.cz << ',' << c.half_width << ',' << c.alpha_max << ','
           << o.sediment_volume << ',' << o.water_mass << ',' << o.kinetic_energy << ',' << o.top << '\n';
-      T.push_back(s.time());
-      D.push_back(g.block_top - c.front);
       next_row += 0.01;
     }
     if (s.time() + 1e-12 >= next_frame) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%04d.png", frame++);
-      write_frame(s, dir / name, g);
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
       tps::io::write_snapshot(series, s);
+      ++frame;
 #endif
       next_frame += output_every;
     }
@@ -161,22 +144,22 @@ int main(int argc, char** argv) try {
   const double wall = progress.wall_seconds();
   const double drift = sim.observe().sediment_volume / v0 - 1;
 
-  tps::io::scatter_plot_options po;
-  po.title = "cloud front depth below the release (m) against t (s)";
-  po.marker_radius = 2;
-  po.value_min = 0, po.value_max = 1;
-  po.equal_axes = false;
-  po.colour_bar = false;  // one colour: the points carry no value
-  std::vector<double> shade(T.size(), 0.2);
-  tps::io::write_png(dir / "cloud.png", tps::io::scatter_plot(T, D, shade, po));
-  std::ofstream js(dir / "summary.json");
-  js << "{\n  \"particles\": " << scene.size() << ",\n  \"dx\": " << g.dx << ",\n  \"alpha0\": " << g.alpha0
-     << ",\n  \"omega_s\": " << omega << ",\n  \"steps\": " << sim.step_count() << ",\n  \"t_end\": " << sim.time()
-     << ",\n  \"wall_seconds\": " << wall << ",\n  \"particle_steps_per_second\": "
-     << double(scene.size()) * double(sim.step_count()) / wall << ",\n  \"sediment_volume_change\": " << drift
-     << ",\n  \"device_system\": \"" << tps::device_system_name() << "\"\n}\n";
-  std::cout << "wrote cloud.csv, " << frame << " frames, cloud.png, summary.json in " << dir.string()
+  nlohmann::ordered_json js;
+  js["particles"] = scene.size();
+  js["dx"] = g.dx;
+  js["alpha0"] = g.alpha0;
+  js["omega_s"] = omega;
+  js["steps"] = sim.step_count();
+  js["t_end"] = double(sim.time());
+  examples::put_number(js, "wall_seconds", wall, "no wall time measured");
+  examples::put_number(js, "particle_steps_per_second", double(scene.size()) * double(sim.step_count()) / wall,
+                       "no steps or no measurable wall time");
+  examples::put_number(js, "sediment_volume_change", drift, "the initial sediment volume is zero");
+  js["device_system"] = tps::device_system_name();
+  examples::write_json(dir / "summary.json", js);
+  std::cout << "wrote cloud.csv, " << frame << " snapshots, summary.json, config.toml in " << dir.string()
             << " (sediment volume change " << drift << ")\n";
+  examples::print_plot_hint(dir, examples::frames_of_this_build);
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "sand_dump_2d: error: " << e.what() << "\n";

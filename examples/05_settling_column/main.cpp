@@ -5,21 +5,22 @@
 // Writes into --out:
 //   profiles.csv     t, z, alpha_s (bin mean of the particles, bins of one spacing), the exact
 //                    forms A, B, C at (z, t) where the smooth solution exists (else empty)
-//   profiles.png     α_s against z at every output time (simulation dark, form C light)
 //   summary.json     parameters, particles, steps, wall time, L1 error against form C per time
+//   config.toml      every option's effective value: rerun it with --config config.toml
 // Parameters: --alpha0, --omega-s (or --grain-size with Cheng's formula), --rho-s, --dx,
 // --times (comma-separated output times, s), --c0, --out. Progress is printed on long runs.
-#include "../common/cli.hpp"
+// Picture (profiles.png, α_s against z at every output time beside form C):
+//   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out>
+#include "../common/options.hpp"
 
 #include <twophase_sph/closures/sediment/hindered_settling.hpp>
-#include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
 #include "../../tests/support/settling_characteristics.hpp"  // the exact solution (shared with the tests)
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,26 +35,29 @@ using tps::testing::settling_form;
 int main(int argc, char** argv) try {
   tps::scenes::settling_column_geometry g;
   double omega = 0.1, grain = 0, c0 = 15, alpha_visc = 0.05;
-  std::string times_text = "0,0.4,0.8", out = "results/settling_column";
-  examples::cli cli("settling_column", "1-D settling of sand in still water against the exact Kynch solution");
-  cli.real("alpha0", g.alpha0, 0.0, 0.59, "peak sediment fraction of the initial bump");
-  cli.real("omega-s", omega, 0.0, 1.0, "single-grain settling velocity (m/s); 0: from --grain-size");
-  cli.real("grain-size", grain, 0.0, 5e-3, "grain diameter (m), used when --omega-s is 0 (Cheng 1997)");
-  cli.real("rho-s", g.rho_s, 1001.0, 8000.0, "grain density (kg/m3)");
-  cli.real("dx", g.dx, 1e-3, 0.05, "particle spacing (m)");
-  cli.real("c0", c0, 1.0, 200.0, "numerical sound speed (m/s)");
-  cli.real("alpha", alpha_visc, 0.0, 1.0, "artificial viscosity coefficient");
-  cli.text("times", times_text, "output times (s), comma-separated");
-  cli.text("out", out, "output folder");
-  cli.parse(argc, argv);
+  std::vector<double> times = {0, 0.4, 0.8};
+  std::string out = "results/settling_column";
+  CLI::App app{"settling_column: 1-D settling of sand in still water against the exact Kynch solution",
+               "settling_column"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--alpha0", g.alpha0, 0.0, 0.59, "peak sediment fraction of the initial bump");
+  examples::add_real(app, "--omega-s", omega, 0.0, 1.0, "single-grain settling velocity (m/s); 0: from --grain-size");
+  examples::add_real(app, "--grain-size", grain, 0.0, 5e-3, "grain diameter (m), used when --omega-s is 0 (Cheng 1997)");
+  examples::add_real(app, "--rho-s", g.rho_s, 1001.0, 8000.0, "grain density (kg/m3)");
+  examples::add_real(app, "--dx", g.dx, 1e-3, 0.05, "particle spacing (m)");
+  examples::add_real(app, "--c0", c0, 1.0, 200.0, "numerical sound speed (m/s)");
+  examples::add_real(app, "--alpha", alpha_visc, 0.0, 1.0, "artificial viscosity coefficient");
+  app.add_option("--times", times, "output times (s), comma-separated, increasing")
+      ->delimiter(',')
+      ->check(examples::finite_number)
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out", out, "output folder");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
+  if (!std::is_sorted(times.begin(), times.end()))
+    throw std::invalid_argument("--times must be increasing");
   if (omega == 0) {
     if (!(grain > 0)) throw std::invalid_argument("give --omega-s > 0 or --grain-size > 0");
     omega = tps::closures::settling_velocity_cheng(grain, g.rho_s);
-  }
-  std::vector<double> times;
-  {
-    std::stringstream ss(times_text);
-    for (std::string item; std::getline(ss, item, ',');) times.push_back(std::stod(item));
   }
   using sim_t = tps::simulation<2, double, tps::two_phase<>>;
   sim_t::parameters p;
@@ -66,12 +70,15 @@ int main(int argc, char** argv) try {
   sim_t sim(scene, p);
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
+  std::cout << "effective configuration in " << examples::write_configuration(app, dir).string()
+            << " (rerun with --config)\n";
   std::ofstream csv(dir / "profiles.csv");
+  if (!csv) throw std::runtime_error("cannot write " + (dir / "profiles.csv").string());
   csv << "t,z,alpha_s,form_A,form_B,form_C\n";
   std::cout << "settling_column: " << scene.size() << " particles, dx = " << g.dx << " m, alpha0 = " << g.alpha0
             << ", omega_s = " << omega << " m/s on " << tps::device_name() << "\n";
   tps::io::progress_reporter progress(scene.size(), times.empty() ? 0.0 : times.back());
-  std::vector<double> pz, pa, pv, l1;
+  std::vector<double> l1;
   const double L = 0.4;
   for (std::size_t k = 0; k < times.size(); ++k) {
     sim.run_until(times[k], [&](const sim_t& s) { progress.update(s.time(), s.step_count(), s.last_dt()); });
@@ -101,31 +108,26 @@ int main(int argc, char** argv) try {
         }
       }
       csv << '\n';
-      pz.push_back(z), pa.push_back(a), pv.push_back(0.1 + 0.8 * double(k) / std::max<std::size_t>(1, times.size() - 1));
-      try {
-        pz.push_back(z), pa.push_back(tps::testing::settling_fraction(settling_form::C, z / L, tau, g.alpha0)), pv.push_back(-1);
-      } catch (const std::domain_error&) {
-        pz.pop_back();
-      }
     }
     l1.push_back(err / mass);
     std::cout << "  t = " << sim.time() << " s: relative L1 against form C " << l1.back() << "\n";
   }
   progress.update(sim.time(), sim.step_count(), sim.last_dt(), true);
-  tps::io::scatter_plot_options o;
-  o.title = "alpha_s against z  (dark: model at each time, light: Kynch form C)";
-  o.x_min = 0, o.x_max = g.height, o.y_min = 0, o.y_max = 1.2 * g.alpha0;
-  o.marker_radius = 2;
-  o.value_min = 0, o.value_max = 1;
-  o.equal_axes = false;
-  tps::io::write_png(dir / "profiles.png", tps::io::scatter_plot(pz, pa, pv, o));
-  std::ofstream js(dir / "summary.json");
-  js << "{\n  \"particles\": " << scene.size() << ",\n  \"dx\": " << g.dx << ",\n  \"alpha0\": " << g.alpha0
-     << ",\n  \"omega_s\": " << omega << ",\n  \"steps\": " << sim.step_count() << ",\n  \"wall_seconds\": "
-     << progress.wall_seconds() << ",\n  \"l1_form_C\": [";
-  for (std::size_t k = 0; k < l1.size(); ++k) js << (k ? ", " : "") << l1[k];
-  js << "]\n}\n";
-  std::cout << "wrote profiles.csv, profiles.png, summary.json in " << dir.string() << "\n";
+  nlohmann::ordered_json js;
+  js["particles"] = scene.size();
+  js["dx"] = g.dx;
+  js["alpha0"] = g.alpha0;
+  js["omega_s"] = omega;
+  js["steps"] = sim.step_count();
+  examples::put_number(js, "wall_seconds", progress.wall_seconds(), "no wall time measured");
+  js["times"] = times;
+  js["l1_form_C"] = nlohmann::ordered_json::array();
+  for (const double e : l1) js["l1_form_C"].push_back(std::isfinite(e) ? nlohmann::ordered_json(e) : nlohmann::ordered_json(nullptr));
+  if (!std::all_of(l1.begin(), l1.end(), [](double e) { return std::isfinite(e); }))
+    js["null_reasons"]["l1_form_C"] = "null where the initial sediment mass is zero (--alpha0 0)";
+  examples::write_json(dir / "summary.json", js);
+  std::cout << "wrote profiles.csv, summary.json, config.toml in " << dir.string() << "\n";
+  examples::print_plot_hint(dir, examples::frames::none);
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "settling_column: error: " << e.what() << "\n";

@@ -6,14 +6,14 @@
 // Writes into --out:
 //   interfaces.csv   experimental time t (s), top of the suspension and of the deposit (model),
 //                    the measured heights where the data have that time
-//   interfaces.png   both heights against t (model dark, data light)
 //   summary.json     parameters, particles, steps, wall time, RMS errors against the data
-#include "../common/cli.hpp"
+//   config.toml      every option's effective value: rerun it with --config config.toml
+// Picture (interfaces.png, both heights against t beside the data):
+//   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out>
+#include "../common/options.hpp"
 
 #include <twophase_sph/cases/sedimentation_column.hpp>
-#include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
 #include <cmath>
@@ -29,13 +29,15 @@ int main(int argc, char** argv) try {
   g.dx = 1e-3;
   double speedup = 1000, t_end = 1200, every = 30;
   std::string out = "results/sedimentation_column";
-  examples::cli cli("sedimentation_column", "Pham Van Bang et al. (2008) dense sedimentation, accelerated clock");
-  cli.real("dx", g.dx, 2e-4, 3e-3, "particle spacing (m)");
-  cli.real("speedup", speedup, 1.0, 1e4, "clock acceleration F (drag and fluid viscosity divided by F)");
-  cli.real("t-end", t_end, 1.0, 3000.0, "end, experimental time (s)");
-  cli.real("every", every, 1.0, 600.0, "output interval, experimental time (s)");
-  cli.text("out", out, "output folder");
-  cli.parse(argc, argv);
+  CLI::App app{"sedimentation_column: Pham Van Bang et al. (2008) dense sedimentation, accelerated clock",
+               "sedimentation_column"};
+  examples::set_conventions(app);
+  examples::add_real(app, "--dx", g.dx, 2e-4, 3e-3, "particle spacing (m)");
+  examples::add_real(app, "--speedup", speedup, 1.0, 1e4, "clock acceleration F (drag and fluid viscosity divided by F)");
+  examples::add_real(app, "--t-end", t_end, 1.0, 3000.0, "end, experimental time (s)");
+  examples::add_real(app, "--every", every, 1.0, 600.0, "output interval, experimental time (s)");
+  app.add_option("--out", out, "output folder");
+  if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
   using sim_t = tps::simulation<2, double, tps::cases::sedimentation_physics>;
   sim_t::parameters p;
   tps::cases::set_sedimentation_parameters(p, speedup);
@@ -44,21 +46,21 @@ int main(int argc, char** argv) try {
   sim_t sim(scene, p);
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
+  std::cout << "effective configuration in " << examples::write_configuration(app, dir).string()
+            << " (rerun with --config)\n";
   std::ofstream csv(dir / "interfaces.csv");
+  if (!csv) throw std::runtime_error("cannot write " + (dir / "interfaces.csv").string());
   csv << "t_exp_s,top_of_suspension_m,top_of_deposit_m,data_top_of_suspension_m,data_top_of_deposit_m\n";
   const double shift = tps::cases::pham_van_bang_clock_shift;
   std::cout << "sedimentation_column: " << scene.size() << " particles, dx = " << g.dx << " m, speed-up " << speedup
             << " on " << tps::device_name() << "\n";
   tps::io::progress_reporter progress(scene.size(), (t_end + shift) / speedup);
-  std::vector<double> T, Z, V;
   double sq_s = 0, sq_d = 0;
   int n = 0;
   for (double t = 0; t <= t_end + 1e-9; t += every) {
     sim.run_until((t + shift) / speedup, [&](const sim_t& s) { progress.update(s.time(), s.step_count(), s.last_dt()); });
     const auto m = tps::cases::measure_interfaces(sim.host_copy(), g.dx, g.height);
     csv << t << ',' << m.top_of_suspension << ',' << m.top_of_deposit << ',';
-    T.push_back(t), Z.push_back(m.top_of_suspension), V.push_back(0.1);
-    T.push_back(t), Z.push_back(m.top_of_deposit), V.push_back(0.1);
     for (const auto& ob : tps::cases::pham_van_bang_2008())
       if (std::abs(ob.t - t) < 1e-9) {
         csv << ob.top_of_suspension << ',' << ob.top_of_deposit;
@@ -66,24 +68,20 @@ int main(int argc, char** argv) try {
       }
     csv << "\n";
   }
-  for (const auto& ob : tps::cases::pham_van_bang_2008()) {
-    T.push_back(ob.t), Z.push_back(ob.top_of_suspension), V.push_back(0.8);
-    T.push_back(ob.t), Z.push_back(ob.top_of_deposit), V.push_back(0.8);
-  }
   progress.update(sim.time(), sim.step_count(), sim.last_dt(), true);
-  tps::io::scatter_plot_options o;
-  o.title = "interface heights (m) vs t (s): model dark, data light";
-  o.x_min = 0, o.x_max = t_end, o.y_min = 0, o.y_max = g.height;
-  o.marker_radius = 2;
-  o.value_min = 0, o.value_max = 1;
-  o.equal_axes = false;
-  tps::io::write_png(dir / "interfaces.png", tps::io::scatter_plot(T, Z, V, o));
-  std::ofstream js(dir / "summary.json");
-  js << "{\n  \"particles\": " << scene.size() << ",\n  \"dx\": " << g.dx << ",\n  \"speedup\": " << speedup
-     << ",\n  \"steps\": " << sim.step_count() << ",\n  \"wall_seconds\": " << progress.wall_seconds()
-     << ",\n  \"rms_error_top_of_suspension_m\": " << (n ? std::sqrt(sq_s / n) : 0.0)
-     << ",\n  \"rms_error_top_of_deposit_m\": " << (n ? std::sqrt(sq_d / n) : 0.0) << "\n}\n";
-  std::cout << "wrote interfaces.csv, interfaces.png, summary.json in " << dir.string() << "\n";
+  nlohmann::ordered_json js;
+  js["particles"] = scene.size();
+  js["dx"] = g.dx;
+  js["speedup"] = speedup;
+  js["steps"] = sim.step_count();
+  examples::put_number(js, "wall_seconds", progress.wall_seconds(), "no wall time measured");
+  js["samples_compared"] = n;
+  const std::string no_data = "no output time matches a measured time (choose --every to hit them)";
+  examples::put_number(js, "rms_error_top_of_suspension_m", n ? std::sqrt(sq_s / n) : std::nan(""), no_data);
+  examples::put_number(js, "rms_error_top_of_deposit_m", n ? std::sqrt(sq_d / n) : std::nan(""), no_data);
+  examples::write_json(dir / "summary.json", js);
+  std::cout << "wrote interfaces.csv, summary.json, config.toml in " << dir.string() << "\n";
+  examples::print_plot_hint(dir, examples::frames::none);
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "sedimentation_column: error: " << e.what() << "\n";

@@ -8,18 +8,18 @@
 //   front.csv        t, surge-front x, kinetic energy, fluid mass, particles owned (min, max over ranks)
 //   dam.xdmf         (with HDF5) the whole run for ParaView: one spatial collection per output
 //                    time over the ranks' files dam_rNNNN_NNNNNN.h5
-//   final.png        (2D, up to 2 × 10^6 particles) all particles at the end, coloured by owning rank
 //   summary.json     ranks, particles, steps, time stepping wall seconds (output excluded),
 //                    particle-steps per second, ghosts and memory per rank, migrations
+//   config.toml      every option's effective value: rerun it with --config config.toml
 //   checkpoint_rNNNN.h5 + checkpoint.ranks   (with HDF5) the state at the end; --restart DIR
 //                    continues from DIR's checkpoint on any number of ranks (its snapshots
 //                    then go to dam_continued.xdmf)
+// Pictures (frames coloured by speed, an animation):
+//   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out> --field velocity
 // A blow-up stops every rank with the diagnostic of the rank that found it.
-#include "../common/cli.hpp"
+#include "../common/options.hpp"
 
-#include <twophase_sph/io/png_writer.hpp>
 #include <twophase_sph/io/progress.hpp>
-#include <twophase_sph/io/scatter_plot.hpp>
 #include <twophase_sph/mpi/device_binding.hpp>
 #include <twophase_sph/mpi/distributed_checkpoint.hpp>
 #include <twophase_sph/mpi/distributed_simulation.hpp>
@@ -69,29 +69,7 @@ tps::scenes::scene<Dim, Real> make_scene(const settings& s) {
 }
 
 template <int Dim>
-void write_final_png(const typename tps::mpi::distributed_simulation<Dim, Real, physics>::host_set& all,
-                     const std::vector<int>& owner, const std::filesystem::path& file, double x_max, double z_max,
-                     int ranks, double time) {
-  std::vector<double> x, z, v;
-  for (int i = 0; i < all.size(); ++i) {
-    x.push_back(all.template component<f::position>(0)[std::size_t(i)]);
-    z.push_back(all.template component<f::position>(Dim - 1)[std::size_t(i)]);
-    v.push_back(all.template component<f::kind>()[std::size_t(i)] == 0 ? owner[std::size_t(i)] : -1.0);
-  }
-  tps::io::scatter_plot_options o;
-  o.width = 1000;
-  o.height = 560;
-  o.x_min = -0.03, o.x_max = x_max, o.y_min = -0.03, o.y_max = z_max;
-  o.value_min = 0, o.value_max = std::max(1, ranks - 1);
-  o.marker_radius = 2;
-  char title[128];
-  std::snprintf(title, sizeof title, "dam break on %d ranks  t = %.3f s  colour: owning rank", ranks, time);
-  o.title = title;
-  tps::io::write_png(file, tps::io::scatter_plot(x, z, v, o));
-}
-
-template <int Dim>
-int run(const settings& s, MPI_Comm comm) {
+int run(const settings& s, const CLI::App& app, MPI_Comm comm) {
   using dsim_t = tps::mpi::distributed_simulation<Dim, Real, physics>;
   const tps::mpi::communicator world(comm);
   const bool root = world.is_root();
@@ -119,7 +97,11 @@ int run(const settings& s, MPI_Comm comm) {
 #endif
   dsim_t& sim = *owner;
   const std::filesystem::path dir(s.out);
-  if (root) std::filesystem::create_directories(dir);
+  if (root) {
+    std::filesystem::create_directories(dir);
+    std::cout << "effective configuration in " << examples::write_configuration(app, dir).string()
+              << " (rerun with --config)\n";
+  }
   world.barrier();
   if (root)
     std::cout << "mpi_dam_break: " << Dim << "D, " << scene.size() << " particles on " << world.size()
@@ -128,6 +110,7 @@ int run(const settings& s, MPI_Comm comm) {
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   // a restart writes a series of its own (a series always starts afresh)
   tps::mpi::distributed_series series(world, dir, s.restart.empty() ? "dam" : "dam_continued");
+  series.set_run_attributes(examples::run_attributes(app, "mpi_dam_break", "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float, " + std::to_string(world.size()) + " ranks"));
 #endif
   std::ofstream csv;
   if (root) {
@@ -173,39 +156,32 @@ int run(const settings& s, MPI_Comm comm) {
   const long migrated = sim.migrated_total();
   const auto memory = world.all_gather(long(sim.memory_bytes()));
   const auto ghosts = world.all_gather(ghosts_max);
-  if (Dim == 2 && scene.size() <= 2000000) {
-    // every particle on rank 0, coloured by the rank that owns its position
-    const auto all = sim.gather();
-    if (root) {
-      // rank of each particle from the decomposition (what the next exchange will use)
-      const auto v = sim.decomposition().view();
-      std::vector<int> owner(std::size_t(all.size()));
-      for (int i = 0; i < all.size(); ++i) {
-        tps::vec<Dim, Real> x;
-        for (int d = 0; d < Dim; ++d) x[d] = all.template component<f::position>(d)[std::size_t(i)];
-        owner[std::size_t(i)] = v.owner_of_column(v.column_of(sim.domain().wrap(x)[v.axis]));
-      }
-      write_final_png<Dim>(all, owner, dir / "final.png", 0.584 + 0.03, 0.292 * 1.2, world.size(), double(sim.time()));
-    }
-  }
   if (root) {
     long mem_max = *std::max_element(memory.begin(), memory.end());
-    std::ofstream js(dir / "summary.json");
-    js << "{\n  \"dimension\": " << Dim << ",\n  \"ranks\": " << world.size() << ",\n  \"particles\": " << scene.size()
-       << ",\n  \"dx\": " << s.dx << ",\n  \"steps\": " << sim.step_count() << ",\n  \"t_end\": " << sim.time()
-       << ",\n  \"stepping_wall_seconds\": " << slowest << ",\n  \"particle_steps_per_second\": "
-       << double(scene.size()) * double(sim.step_count()) / slowest << ",\n  \"particles_migrated\": " << migrated
-       << ",\n  \"overlap\": " << (s.overlap ? "true" : "false") << ",\n  \"ghosts_max_per_rank\": [";
-    for (std::size_t q = 0; q < ghosts.size(); ++q) js << (q ? ", " : "") << ghosts[q];
-    js << "],\n  \"memory_bytes_max_rank\": " << mem_max << ",\n  \"device_system\": \"" << tps::device_system_name()
-       << "\"\n}\n";
+    nlohmann::ordered_json js;
+    js["dimension"] = Dim;
+    js["ranks"] = world.size();
+    js["particles"] = scene.size();
+    js["dx"] = s.dx;
+    js["steps"] = sim.step_count();
+    js["t_end"] = double(sim.time());
+    examples::put_number(js, "stepping_wall_seconds", slowest, "no wall time measured");
+    examples::put_number(js, "particle_steps_per_second", double(scene.size()) * double(sim.step_count()) / slowest,
+                         "no steps or no measurable stepping time");
+    js["particles_migrated"] = migrated;
+    js["overlap"] = s.overlap;
+    js["ghosts_max_per_rank"] = ghosts;
+    js["memory_bytes_max_rank"] = mem_max;
+    js["device_system"] = tps::device_system_name();
+    examples::write_json(dir / "summary.json", js);
     std::cout << "mpi_dam_break: " << sim.step_count() << " steps in " << slowest << " s of stepping ("
               << double(scene.size()) * double(sim.step_count()) / slowest << " particle-steps/s), " << migrated
-              << " migrations; wrote front.csv, summary.json" << (Dim == 2 ? ", final.png" : "")
+              << " migrations; wrote front.csv, summary.json, config.toml"
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
               << (s.restart.empty() ? ", dam.xdmf" : ", dam_continued.xdmf") << ", checkpoint"
 #endif
               << " in " << dir.string() << "\n";
+    examples::print_plot_hint(dir, examples::frames_of_this_build, "--field velocity");
   }
   return 0;
 }
@@ -218,29 +194,41 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   try {
     settings s;
-    double dim = 2, ties = 0, rebalance = s.rebalance_every, axis = s.axis, overlap = 1;
-    examples::cli cli("mpi_dam_break", "dam break split over MPI ranks (2D Koshizuka & Oka, 3D SPHERIC test 2)");
-    cli.real("dim", dim, 2, 3, "2: 2D dam break, 3: SPHERIC test 2");
-    cli.real("dx", s.dx, 1e-4, 0.1, "particle spacing (m)");
-    cli.real("t-end", s.t_end, 0.0, 20.0, "simulated time (s)");
-    cli.real("output-every", s.output_every, 1e-3, 10.0, "time between snapshots (s)");
-    cli.real("cfl", s.cfl, 0.01, 1.0, "Courant factor");
-    cli.real("axis", axis, -1, 2, "slab axis (-1: the longest axis of the box)");
-    cli.real("rebalance-every", rebalance, 0, 1e6, "steps between rebalances by particle count (0: never)");
-    cli.real("ties-by-id", ties, 0, 1, "1: order cells by id (results independent of the rank count, bit for bit)");
-    cli.real("overlap", overlap, 0, 1, "1: compute the interior while the ghosts travel, 0: exchange first (same results)");
-    cli.text("out", s.out, "output folder");
-    cli.text("restart", s.restart, "continue from the checkpoint in this folder (any number of ranks; needs HDF5)");
-    cli.parse(argc, argv);
-    s.dim = int(dim);
-    s.ties_by_id = ties > 0.5;
-    s.overlap = overlap > 0.5;
-    s.rebalance_every = int(rebalance);
-    s.axis = int(axis);
-    if (dim != 2 && dim != 3) throw std::invalid_argument("--dim must be 2 or 3");
+    int ties = 0, overlap = 1;
+    CLI::App app{"mpi_dam_break: dam break split over MPI ranks (2D Koshizuka & Oka, 3D SPHERIC test 2)",
+                 "mpi_dam_break"};
+    examples::set_conventions(app);
+    app.add_option("--dim", s.dim, "2: 2D dam break, 3: SPHERIC test 2")->check(CLI::IsMember({2, 3}));
+    examples::add_real(app, "--dx", s.dx, 1e-4, 0.1, "particle spacing (m)");
+    examples::add_real(app, "--t-end", s.t_end, 0.0, 20.0, "simulated time (s)");
+    examples::add_real(app, "--output-every", s.output_every, 1e-3, 10.0, "time between snapshots (s)");
+    examples::add_real(app, "--cfl", s.cfl, 0.01, 1.0, "Courant factor");
+    app.add_option("--axis", s.axis, "slab axis (-1: the longest axis of the box)")->check(CLI::Range(-1, 2));
+    app.add_option("--rebalance-every", s.rebalance_every, "steps between rebalances by particle count (0: never)")
+        ->check(CLI::Range(0, 1000000));
+    app.add_option("--ties-by-id", ties, "1: order cells by id (results independent of the rank count, bit for bit)")
+        ->check(CLI::IsMember({0, 1}));
+    app.add_option("--overlap", overlap, "1: compute the interior while the ghosts travel, 0: exchange first (same results)")
+        ->check(CLI::IsMember({0, 1}));
+    app.add_option("--out", s.out, "output folder");
+    app.add_option("--restart", s.restart, "continue from the checkpoint in this folder (any number of ranks; needs HDF5)");
+    // every rank parses the same command line; only rank 0 prints the help or the error
+    if (rank != 0) {
+      std::cout.setstate(std::ios::failbit);
+      std::cerr.setstate(std::ios::failbit);
+    }
+    const auto parsed = examples::parse_command_line(app, argc, argv);
+    std::cout.clear();
+    std::cerr.clear();
+    if (parsed) {
+      MPI_Finalize();
+      return *parsed;
+    }
+    s.ties_by_id = ties == 1;
+    s.overlap = overlap == 1;
     tps::mpi::bind_device_to_rank(MPI_COMM_WORLD);
     running = true;  // from here an error on one rank must stop the others too
-    rc = s.dim == 2 ? run<2>(s, MPI_COMM_WORLD) : run<3>(s, MPI_COMM_WORLD);
+    rc = s.dim == 2 ? run<2>(s, app, MPI_COMM_WORLD) : run<3>(s, app, MPI_COMM_WORLD);
   } catch (const std::exception& e) {
     if (running || rank == 0) std::cerr << "mpi_dam_break (rank " << rank << "): error: " << e.what() << "\n";
     rc = 2;

@@ -255,14 +255,12 @@ class hdf5_file {
     requires(!std::is_same_v<I, bool> && !std::is_same_v<I, std::int64_t>)
   void set_attribute(std::string_view name, I v) { set_attribute(name, static_cast<std::int64_t>(v)); }
   /// \brief Sets (or replaces) a variable-length UTF-8 string attribute on the file root.
-  void set_attribute(std::string_view name, std::string_view v) {
-    detail::error_silencer quiet;
-    const detail::handle t(H5Tcopy(H5T_C_S1), H5Tclose);
-    if (t.get() < 0 || H5Tset_size(t.get(), H5T_VARIABLE) < 0 || H5Tset_cset(t.get(), H5T_CSET_UTF8) < 0)
-      fail("make string type for attribute", name);
-    const std::string s(v);
-    const char* p = s.c_str();
-    set_attr(name, t.get(), t.get(), &p);
+  void set_attribute(std::string_view name, std::string_view v) { set_string_attr(name, v, "."); }
+  /// \brief Sets (or replaces) a variable-length UTF-8 string attribute on the dataset `dataset`
+  ///        (e.g. its `units`).
+  void set_dataset_attribute(std::string_view dataset, std::string_view name, std::string_view v) {
+    if (!exists(dataset)) fail("set an attribute of", dataset, "no such dataset");
+    set_string_attr(name, v, dataset);
   }
   /// \brief Sets a string attribute (a string literal would otherwise pick no overload).
   void set_attribute(std::string_view name, const char* v) { set_attribute(name, std::string_view(v)); }
@@ -325,14 +323,27 @@ class hdf5_file {
       fail("write dataset", n);
   }
 
-  void set_attr(std::string_view name, hid_t ftype, hid_t mtype, const void* v) {
+  void set_string_attr(std::string_view name, std::string_view v, std::string_view object) {
     detail::error_silencer quiet;
-    const std::string n(name);
-    const htri_t e = H5Aexists(id_, n.c_str());
-    if (e < 0 || (e > 0 && H5Adelete(id_, n.c_str()) < 0)) fail("replace attribute", n);
+    const detail::handle t(H5Tcopy(H5T_C_S1), H5Tclose);
+    if (t.get() < 0 || H5Tset_size(t.get(), H5T_VARIABLE) < 0 || H5Tset_cset(t.get(), H5T_CSET_UTF8) < 0)
+      fail("make string type for attribute", name);
+    const std::string s(v);
+    const char* p = s.c_str();
+    set_attr(name, t.get(), t.get(), &p, object);
+  }
+
+  /// Sets attribute `name` of the object `object` ("." the root, else a dataset path).
+  void set_attr(std::string_view name, hid_t ftype, hid_t mtype, const void* v, std::string_view object = ".") {
+    detail::error_silencer quiet;
+    const std::string n(name), o(object);
+    const htri_t e = H5Aexists_by_name(id_, o.c_str(), n.c_str(), H5P_DEFAULT);
+    if (e < 0 || (e > 0 && H5Adelete_by_name(id_, o.c_str(), n.c_str(), H5P_DEFAULT) < 0))
+      fail("replace attribute", o == "." ? n : o + "@" + n);
     const detail::handle sp(H5Screate(H5S_SCALAR), H5Sclose);
-    const detail::handle a(H5Acreate2(id_, n.c_str(), ftype, sp.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    if (a.get() < 0 || H5Awrite(a.get(), mtype, v) < 0) fail("write attribute", n);
+    const detail::handle a(
+        H5Acreate_by_name(id_, o.c_str(), n.c_str(), ftype, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (a.get() < 0 || H5Awrite(a.get(), mtype, v) < 0) fail("write attribute", o == "." ? n : o + "@" + n);
   }
 
   /// The attribute and its type, checked to be a single value of class `expected`.

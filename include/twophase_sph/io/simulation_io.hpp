@@ -2,7 +2,8 @@
 /// \brief Snapshots (HDF5 + XDMF for ParaView) and checkpoints of a twophase_sph::simulation.
 ///        Host only; needs HDF5 (link `twophase_sph_hdf5`): without it this header declares nothing.
 ///
-/// - `write_snapshot(series, sim)`: position, velocity, pressure, density, kind, id (and any
+/// - `write_snapshot(series, sim)`: position, velocity, pressure, density, kind, id, each with its
+///   `units` attribute (m, m/s, Pa, kg/m^3, 1) (and any
 ///   stored SPS stress is left out: snapshots hold what a user plots); two-phase simulations add
 ///   sediment fraction and velocity, water partial and intrinsic density, sediment pressure.
 /// - `save_checkpoint(path, sim, configuration)` stores every field bit for bit with time, step
@@ -57,25 +58,25 @@ std::filesystem::path write_snapshot(snapshot_series& series, const Sim& sim) {
     const auto alpha = scalar(fields::sediment_fraction{}), us = interleave(fields::sediment_velocity{});
     std::vector<Real> rho_f(n);
     for (std::size_t i = 0; i < n; ++i) rho_f[i] = rho[i] / (Real(1) - alpha[i]);
-    std::vector<snapshot_field> out = {snapshot_field::vector("velocity", u, Dim),
-                                       snapshot_field::vector("sediment_velocity", us, Dim),
-                                       snapshot_field::scalar("sediment_fraction", alpha),
-                                       snapshot_field::scalar("pressure", p),
-                                       snapshot_field::scalar("water_partial_density", rho),
-                                       snapshot_field::scalar("water_density", rho_f),
-                                       snapshot_field::scalar("kind", kind),
-                                       snapshot_field::scalar("id", id)};
+    std::vector<snapshot_field> out = {snapshot_field::vector("velocity", u, Dim, "m/s"),
+                                       snapshot_field::vector("sediment_velocity", us, Dim, "m/s"),
+                                       snapshot_field::scalar("sediment_fraction", alpha, "1"),
+                                       snapshot_field::scalar("pressure", p, "Pa"),
+                                       snapshot_field::scalar("water_partial_density", rho, "kg/m^3"),
+                                       snapshot_field::scalar("water_density", rho_f, "kg/m^3"),
+                                       snapshot_field::scalar("kind", kind, "1"),
+                                       snapshot_field::scalar("id", id, "1")};
     std::vector<Real> ps;
     if constexpr (has_field_v<fields::sediment_pressure, fields_t>) {
       ps = scalar(fields::sediment_pressure{});
-      out.push_back(snapshot_field::scalar("sediment_pressure", ps));
+      out.push_back(snapshot_field::scalar("sediment_pressure", ps, "Pa"));
     }
     return series.write(double(sim.time()), sim.step_count(), n, Dim, std::span<const Real>(x), out);
   } else {
     return series.write(double(sim.time()), sim.step_count(), n, Dim, std::span<const Real>(x),
-                        {snapshot_field::vector("velocity", u, Dim), snapshot_field::scalar("pressure", p),
-                         snapshot_field::scalar("density", rho), snapshot_field::scalar("kind", kind),
-                         snapshot_field::scalar("id", id)});
+                        {snapshot_field::vector("velocity", u, Dim, "m/s"), snapshot_field::scalar("pressure", p, "Pa"),
+                         snapshot_field::scalar("density", rho, "kg/m^3"), snapshot_field::scalar("kind", kind, "1"),
+                         snapshot_field::scalar("id", id, "1")});
   }
 }
 

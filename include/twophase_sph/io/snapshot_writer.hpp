@@ -7,7 +7,10 @@
 /// `/connectivity` (0 … N-1, uint32, or int64 beyond 2^32 - 1 particles: without it ParaView's
 /// Xdmf3 readers make no vertex cells and the default representations draw nothing),
 /// one dataset per field (`/<name>`: N for scalars, N × 3 for vectors, 2D padded with 0), root
-/// attributes `time` (double), `step`, `particle_count`, `dimension` (int64). Every file is
+/// attributes `time` (double), `step`, `particle_count`, `dimension` (int64), `time_units` ("s")
+/// and the run's own string attributes (set_run_attributes: parameters, physics, version). Every
+/// dataset carries a string attribute `units` ("m" for position, "1" for connectivity, the field's
+/// units as given, e.g. "m/s", "Pa", "kg/m^3", "1" for a fraction or a label). Every file is
 /// written to `<file>.tmp`, closed and renamed, and never touched again; `<dir>/<base>.xdmf` is
 /// rewritten the same way after each snapshot, so a reader never sees a partial file.
 #pragma once
@@ -22,6 +25,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <ranges>
 #include <span>
@@ -42,23 +46,25 @@ using snapshot_values = std::variant<std::span<const float>, std::span<const dou
 /// \brief One named per-particle array: a scalar (1 component) or a vector (2 or 3 components,
 ///        stored N × 3 with zero padding). Names: letters, digits, '_', '-', '.' (not first),
 ///        other than "position" and "connectivity". An array of Eigen `vec<Dim, Real>` is passed
-///        as `std::span<const Real>(v.data()->data(), Dim * n)`.
+///        as `std::span<const Real>(v.data()->data(), Dim * n)`. `units` (SI, e.g. "m/s", "Pa",
+///        "kg/m^3", "1" for a fraction) becomes the dataset's `units` attribute; empty: none.
 struct snapshot_field {
   std::string name;
   int components = 1;
   snapshot_values values;
+  std::string units;
 
   /// \brief A scalar field viewing `values` (a contiguous range of float, double, uint8 or uint32).
   template <std::ranges::contiguous_range R>
     requires std::is_constructible_v<snapshot_values, std::span<const std::ranges::range_value_t<R>>>
-  static snapshot_field scalar(std::string name, const R& values) {
-    return {std::move(name), 1, std::span<const std::ranges::range_value_t<R>>(values)};
+  static snapshot_field scalar(std::string name, const R& values, std::string units = {}) {
+    return {std::move(name), 1, std::span<const std::ranges::range_value_t<R>>(values), std::move(units)};
   }
   /// \brief A vector field viewing `values` as N × dim interleaved components (dim = 2 or 3).
   template <std::ranges::contiguous_range R>
     requires std::is_constructible_v<snapshot_values, std::span<const std::ranges::range_value_t<R>>>
-  static snapshot_field vector(std::string name, const R& values, int dim) {
-    return {std::move(name), dim, std::span<const std::ranges::range_value_t<R>>(values)};
+  static snapshot_field vector(std::string name, const R& values, int dim, std::string units = {}) {
+    return {std::move(name), dim, std::span<const std::ranges::range_value_t<R>>(values), std::move(units)};
   }
 };
 
@@ -129,10 +135,17 @@ class snapshot_series {
       h5.set_attribute("step", step);
       h5.set_attribute("particle_count", static_cast<std::int64_t>(n));
       h5.set_attribute("dimension", static_cast<std::int64_t>(dim));
+      h5.set_attribute("time_units", "s");
+      for (const auto& [key, value] : run_attributes_) h5.set_attribute(key, value);
       e.position_type = put(h5, "position", positions, n, dim).type;
+      h5.set_dataset_attribute("position", "units", "m");
       if (connectivity_type(n) == scalar_type::uint32) write_iota<std::uint32_t>(h5, n);
       else write_iota<std::int64_t>(h5, n);
-      for (const snapshot_field& f : fields) e.fields.emplace_back(f.name, put(h5, f.name, f.values, n, f.components));
+      h5.set_dataset_attribute("connectivity", "units", "1");
+      for (const snapshot_field& f : fields) {
+        e.fields.emplace_back(f.name, put(h5, f.name, f.values, n, f.components));
+        if (!f.units.empty()) h5.set_dataset_attribute(f.name, "units", f.units);
+      }
       h5.close();
       std::filesystem::rename(tmp, final_path);
       std::ranges::sort(e.fields, {}, &std::pair<std::string, dataset_info>::first);  // as resume lists them
@@ -146,6 +159,22 @@ class snapshot_series {
     write_xdmf();
     return final_path;
   }
+
+  /// \brief String attributes written on the root of every later snapshot file: what a reader
+  ///        needs to know how the run was made (its parameters, the physics, the library version,
+  ///        the source commit). Keys: letters, digits, '_', '-', '.' (not first), other than the
+  ///        attributes the series writes itself (time, step, particle_count, dimension, time_units).
+  void set_run_attributes(std::map<std::string, std::string> attributes) {
+    for (const auto& [key, value] : attributes) {
+      if (!valid_name(key) || key == "time" || key == "step" || key == "particle_count" || key == "dimension" ||
+          key == "time_units")
+        throw std::invalid_argument("twophase_sph::io::snapshot_series::set_run_attributes: invalid or reserved key '" +
+                                    key + "'");
+    }
+    run_attributes_ = std::move(attributes);
+  }
+  /// \brief The run attributes written on every later snapshot.
+  [[nodiscard]] const std::map<std::string, std::string>& run_attributes() const noexcept { return run_attributes_; }
 
   /// \brief Drops the snapshots with time > `time` (restart from an earlier checkpoint): the
   ///        .xdmf is rewritten first, then their files are deleted. Their indices are not
@@ -313,6 +342,7 @@ class snapshot_series {
   std::filesystem::path dir_;
   std::string base_;
   std::vector<snapshot_entry> entries_;
+  std::map<std::string, std::string> run_attributes_;
   std::size_t next_index_ = 0;
 };
 

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,6 +66,10 @@ class distributed_series {
     comm_.barrier();  // no rank goes on before the index names its file
     return file;
   }
+
+  /// String attributes written on the root of this rank's later snapshot files (see
+  /// io::snapshot_series::set_run_attributes).
+  void set_run_attributes(std::map<std::string, std::string> attributes) { mine_.set_run_attributes(std::move(attributes)); }
 
   /// `<dir>/<base>.xdmf` (written by rank 0).
   std::filesystem::path xdmf_path() const { return dir_ / (base_ + ".xdmf"); }
