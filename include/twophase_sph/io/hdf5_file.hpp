@@ -279,9 +279,17 @@ class hdf5_file {
     return get_attr<std::int64_t>(name, H5T_INTEGER);
   }
   /// \brief Reads a string root attribute (variable- or fixed-length).
-  [[nodiscard]] std::string get_attribute_string(std::string_view name) const {
+  [[nodiscard]] std::string get_attribute_string(std::string_view name) const { return get_string_attr(name, "."); }
+  /// \brief Reads a string attribute of the dataset `dataset` (e.g. its `units`).
+  [[nodiscard]] std::string get_dataset_attribute(std::string_view dataset, std::string_view name) const {
+    if (!exists(dataset)) fail("read an attribute of", dataset, "no such dataset");
+    return get_string_attr(name, dataset);
+  }
+
+ private:
+  [[nodiscard]] std::string get_string_attr(std::string_view name, std::string_view object) const {
     detail::error_silencer quiet;
-    const auto [a, ft] = open_attr(name, H5T_STRING);
+    const auto [a, ft] = open_attr(name, H5T_STRING, object);
     const htri_t vl = H5Tis_variable_str(ft.get());
     const detail::handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
     if (vl < 0 || mt.get() < 0 || H5Tset_cset(mt.get(), H5Tget_cset(ft.get())) < 0) fail("read attribute", name);
@@ -297,8 +305,6 @@ class hdf5_file {
     s.resize(s.find('\0'));
     return s;
   }
-
- private:
   [[noreturn]] void fail(std::string_view op, std::string_view object, std::string details = {}) const {
     if (details.empty()) details = detail::error_details();
     std::string msg = "twophase_sph::io::hdf5_file: cannot " + std::string(op);
@@ -347,9 +353,10 @@ class hdf5_file {
   }
 
   /// The attribute and its type, checked to be a single value of class `expected`.
-  std::pair<detail::handle, detail::handle> open_attr(std::string_view name, H5T_class_t expected) const {
-    const std::string n(name);
-    detail::handle a(H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose);
+  std::pair<detail::handle, detail::handle> open_attr(std::string_view name, H5T_class_t expected,
+                                                     std::string_view object = ".") const {
+    const std::string n(name), o(object);
+    detail::handle a(H5Aopen_by_name(id_, o.c_str(), n.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (a.get() < 0) fail("open attribute", n);
     detail::handle t(H5Aget_type(a.get()), H5Tclose), sp(H5Aget_space(a.get()), H5Sclose);
     if (t.get() < 0 || sp.get() < 0) fail("query attribute", n);

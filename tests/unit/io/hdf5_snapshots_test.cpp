@@ -295,6 +295,34 @@ TEST_CASE("snapshot_series: 2D series with padded positions, four field types an
   }
 }
 
+TEST_CASE("snapshot_series: units and run attributes describe every file", "[io][hdf5]") {
+  scratch_dir tmp;
+  const std::vector<double> p = {0, 0, 1, 1};
+  const std::vector<float> pressure = {1.5f, 2.5f};
+  const std::vector<std::uint8_t> kind = {0, 1};
+  io::snapshot_series s(tmp.path, "run");
+  s.set_run_attributes({{"option.dx", "0.01"}, {"physics", "single_phase<>"}, {"twophase_sph_version", "0.1.0"}});
+  s.write(0.0, 0, 2, 2, p, {io::snapshot_field::scalar("pressure", pressure, "Pa"), io::snapshot_field::scalar("kind", kind)});
+  s.write(0.5, 7, 2, 2, p, {io::snapshot_field::scalar("pressure", pressure, "Pa"), io::snapshot_field::scalar("kind", kind)});
+  for (const auto& e : s.entries()) {
+    const io::hdf5_file h5(tmp.path / e.file, io::hdf5_file::mode::read_only);
+    CHECK(h5.get_dataset_attribute("position", "units") == "m");
+    CHECK(h5.get_dataset_attribute("connectivity", "units") == "1");
+    CHECK(h5.get_dataset_attribute("pressure", "units") == "Pa");
+    CHECK_THROWS_AS(h5.get_dataset_attribute("kind", "units"), std::runtime_error);  // no units given: none written
+    CHECK_THROWS_AS(h5.get_dataset_attribute("no_such_field", "units"), std::runtime_error);
+    CHECK(h5.get_attribute_string("time_units") == "s");
+    CHECK(h5.get_attribute_string("option.dx") == "0.01");
+    CHECK(h5.get_attribute_string("physics") == "single_phase<>");
+    CHECK(h5.get_attribute_string("twophase_sph_version") == "0.1.0");
+    CHECK(h5.get_attribute_int64("step") == e.step);  // the series' own attributes are unchanged
+  }
+  // the series' own attribute names and invalid names are refused, naming the key
+  CHECK_THROWS_AS(s.set_run_attributes({{"time", "1"}}), std::invalid_argument);
+  CHECK_THROWS_AS(s.set_run_attributes({{"a/b", "1"}}), std::invalid_argument);
+  CHECK(s.run_attributes().size() == 3);  // a refused map leaves the previous one in place
+}
+
 TEST_CASE("snapshot_series: resume appends, truncate starts over, discard_after drops", "[io][hdf5]") {
   scratch_dir dir;
   const sample a(4, 0), b(3, 1), c(5, 2);
