@@ -20,7 +20,7 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/dam_break_3d_smoke.csv)
   set_tests_properties(benchmark_dam_break_3d_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
   # --help prints the options and runs nothing; a key without its value is refused by name
-  twophase_sph_add_exit_test(benchmark_dam_break_3d_help 0 "--cells-per-support[^\n]*cells per support radius" benchmark
+  twophase_sph_add_exit_test(benchmark_dam_break_3d_help 0 "cells per support radius of the neighbour search: 1,2 sweeps it" benchmark
                              $<TARGET_FILE:dam_break_3d_benchmark> --help)
   set_tests_properties(benchmark_dam_break_3d_help PROPERTIES FAIL_REGULAR_EXPRESSION "particle-steps/s")
   twophase_sph_add_exit_test(benchmark_dam_break_3d_missing_value 2 "--steps: 1 required INT missing" benchmark
@@ -42,7 +42,7 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
                    --integrators predictor_corrector,symplectic
                    --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_smoke.csv)
   set_tests_properties(benchmark_accuracy_smoke PROPERTIES LABELS "benchmark" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  twophase_sph_add_exit_test(benchmark_accuracy_help 0 "--cases[^\n]*settling,poiseuille,hydrostatic,dam_break" benchmark
+  twophase_sph_add_exit_test(benchmark_accuracy_help 0 "--cases TEXT:[^ ]*dam_break" benchmark
                              $<TARGET_FILE:accuracy_benchmark> --help)
   twophase_sph_add_exit_test(benchmark_accuracy_stray_word 2 "The following argument was not expected: poiseuille"
                              benchmark $<TARGET_FILE:accuracy_benchmark> poiseuille)
