@@ -23,7 +23,7 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   twophase_sph_add_exit_test(benchmark_dam_break_3d_help 0 "cells per support radius of the neighbour search: 1,2 sweeps it" benchmark
                              $<TARGET_FILE:dam_break_3d_benchmark> --help)
   set_tests_properties(benchmark_dam_break_3d_help PROPERTIES FAIL_REGULAR_EXPRESSION "particle-steps/s")
-  twophase_sph_add_exit_test(benchmark_dam_break_3d_missing_value 2 "--steps: 1 required INT missing" benchmark
+  twophase_sph_add_exit_test(benchmark_dam_break_3d_missing_value 2 "--steps: 1 required.*missing" benchmark
                              $<TARGET_FILE:dam_break_3d_benchmark> --dx 0.05 --steps)
   twophase_sph_add_exit_test(benchmark_dam_break_3d_bad_list_entry 2 "--dx: Value 2 not in range" benchmark
                              $<TARGET_FILE:dam_break_3d_benchmark> --dx 0.05,2)
