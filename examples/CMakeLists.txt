@@ -83,8 +83,8 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
   add_test(NAME example_sand_dump_2d
            COMMAND sand_dump_2d --dx 0.01 --t-end 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_sand_dump_2d)
   set_tests_properties(example_sand_dump_2d PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-  twophase_sph_example_cli_tests(sand_dump_2d alpha0 0.9 "--alpha0: Value 0.9 not in range" "dx = 0.02\nt-end = 0\n"
-                                 "dx=0.02")
+  twophase_sph_example_cli_tests(sand_dump_2d alpha0 0.9 "--alpha0: Value 0.9 not in range"
+                                 "t-end = 0\noutput-every = 0.5\n" "output-every=0.5")
 endif()
 
 twophase_sph_add_example(05_settling_column settling_column)
