@@ -40,16 +40,30 @@ if(TARGET settling_column)
 endif()
 if(TARGET dam_break_2d)
   set(_db ${CMAKE_CURRENT_BINARY_DIR}/plot_dam_break_2d)
-  add_test(NAME plot_dam_break_2d_run COMMAND dam_break_2d --dx 0.0146 --t-end 0.1 --out ${_db})
+  add_test(NAME plot_dam_break_2d_run COMMAND dam_break_2d --dx 0.0146 --t-end 0.1 --out ${_db})  # n² = 2 (default column)
   add_test(NAME plot_dam_break_2d_front
            COMMAND ${_plot_python} -m twophase_sph_plot front ${_db}/front.csv
-                   --reference ${PROJECT_SOURCE_DIR}/tests/data/martin_moyce_1952_surge_front.csv --out ${_db}/front.png)
+                   --reference ${PROJECT_SOURCE_DIR}/tests/data/martin_moyce_1952_surge_front.csv --n2 2
+                   --out ${_db}/front.png)
   add_test(NAME plot_dam_break_2d_check COMMAND ${_plot_check} ${_db}/front.png --size 975 675)
   set_tests_properties(plot_dam_break_2d_run PROPERTIES FIXTURES_SETUP plot_db_run LABELS "plot" ENVIRONMENT "${_plot_env}")
   set_tests_properties(plot_dam_break_2d_front PROPERTIES FIXTURES_REQUIRED plot_db_run FIXTURES_SETUP plot_db_png
                        LABELS "plot" ENVIRONMENT "${_plot_env}")
   set_tests_properties(plot_dam_break_2d_check PROPERTIES FIXTURES_REQUIRED plot_db_png LABELS "plot"
                        PASS_REGULAR_EXPRESSION "check_images: ok")
+endif()
+if(TARGET lock_exchange AND TARGET twophase_sph_hdf5)
+  set(_le ${CMAKE_CURRENT_BINARY_DIR}/plot_lock_exchange)
+  add_test(NAME plot_lock_exchange_run COMMAND lock_exchange --dx 0.02 --t-end 0.2 --output-every 0.1 --out ${_le})
+  add_test(NAME plot_lock_exchange_demo COMMAND ${_plot_python} -m twophase_sph_plot demo ${_le})
+  add_test(NAME plot_lock_exchange_check
+           COMMAND ${_plot_check} ${_le}/frames/lock_exchange_0000.png ${_le}/frames/lock_exchange_0002.png --size 1200 750)
+  add_test(NAME plot_lock_exchange_check_front COMMAND ${_plot_check} ${_le}/front.png --size 975 675)
+  set_tests_properties(plot_lock_exchange_run PROPERTIES FIXTURES_SETUP plot_le_run LABELS "plot" ENVIRONMENT "${_plot_env}")
+  set_tests_properties(plot_lock_exchange_demo PROPERTIES FIXTURES_REQUIRED plot_le_run FIXTURES_SETUP plot_le_demo
+                       LABELS "plot" ENVIRONMENT "${_plot_env}" PASS_REGULAR_EXPRESSION "wrote [0-9]+ pictures")
+  set_tests_properties(plot_lock_exchange_check plot_lock_exchange_check_front PROPERTIES FIXTURES_REQUIRED plot_le_demo
+                       LABELS "plot" PASS_REGULAR_EXPRESSION "check_images: ok")
 endif()
 # the ParaView script, offscreen through a virtual display (Debian: python3-paraview, xvfb)
 find_program(TWOPHASE_SPH_PVPYTHON_PLOT pvpython)

@@ -51,8 +51,11 @@ def _demo(a):
         made.append(curves.plot_sedimentation_interfaces(d / "interfaces.csv", d / "interfaces.png"))
     if (d / "heights.csv").exists():
         made.append(curves.plot_gauge_heights(d / "heights.csv", d / "heights.png"))
-    if (d / "front.csv").exists() and a.reference:
-        made.append(curves.plot_dam_break_front(d / "front.csv", a.reference, d / "front.png", a.n2))
+    if (d / "front.csv").exists():
+        if "max_speed" in curves.read_csv(d / "front.csv").dtype.names:  # lock_exchange
+            made.append(curves.plot_lock_exchange_front(d / "front.csv", d / "front.png", d / "summary.json"))
+        elif a.reference:  # a dam break
+            made.append(curves.plot_dam_break_front(d / "front.csv", a.reference, d / "front.png", a.n2))
     if not made:
         sys.exit(f"twophase_sph_plot: nothing to draw in {d} (no .xdmf, cloud.csv, profiles.csv, "
                  "interfaces.csv, heights.csv or front.csv)")
@@ -82,7 +85,8 @@ def main(argv=None):
                            ("settling", curves.plot_settling_profiles, "profiles.csv of settling_column"),
                            ("sedimentation", curves.plot_sedimentation_interfaces,
                             "interfaces.csv of sedimentation_column"),
-                           ("gauges", curves.plot_gauge_heights, "heights.csv of spheric_test2_3d")):
+                           ("gauges", curves.plot_gauge_heights, "heights.csv of spheric_test2_3d"),
+                           ("lock", curves.plot_lock_exchange_front, "front.csv of lock_exchange")):
         c = sub.add_parser(name, help=f"plot {kind}")
         c.add_argument("csv")
         c.add_argument("--out", required=True)

@@ -1,6 +1,8 @@
 """Line plots of the examples' CSV output, each measured curve beside its reference."""
 
+import csv
 import json
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -11,11 +13,37 @@ import numpy as np
 
 
 def read_csv(path):
-    """A CSV with a header row as a numpy structured array ('#' lines are comments)."""
-    data = np.genfromtxt(path, delimiter=",", names=True, comments="#", dtype=float, encoding="utf-8")
-    if data.size == 0:
+    """A CSV with a header row as a numpy structured array, its columns taken by header name.
+
+    Lines starting with '#' are comments wherever they are (the data files open with a commented
+    provenance block). A column whose non-empty cells are all numbers is float (empty cells NaN),
+    any other column text. A row shorter than the header has its missing trailing cells empty; a
+    longer one is an error that names the line."""
+    header, rows = None, []
+    with open(path, newline="", encoding="utf-8") as f:
+        for number, line in enumerate(f, start=1):
+            if not line.strip() or line.lstrip().startswith("#"):
+                continue
+            cells = [c.strip() for c in next(csv.reader([line]))]
+            if header is None:
+                header = cells
+                continue
+            if len(cells) > len(header):
+                raise ValueError(f"{path}, line {number}: {len(cells)} cells, the header has {len(header)}")
+            rows.append(cells + [""] * (len(header) - len(cells)))
+    if header is None or not rows:
         raise ValueError(f"{path} holds no rows")
-    return np.atleast_1d(data)
+    columns = []
+    for k, name in enumerate(header):
+        cells = [r[k] for r in rows]
+        try:
+            columns.append((name, np.array([float(c) if c else np.nan for c in cells], dtype=float)))
+        except ValueError:
+            columns.append((name, np.array(cells, dtype=str)))
+    data = np.empty(len(rows), dtype=[(name, col.dtype) for name, col in columns])
+    for name, col in columns:
+        data[name] = col
+    return data
 
 
 def _finish(fig, out, dpi=150):
@@ -52,14 +80,19 @@ def plot_cloud(cloud_csv, out, summary_json=None):
 
 
 def plot_dam_break_front(front_csv, reference_csv, out, n2=None):
-    """Dam break: surge front Z = x/a against T = t sqrt(2g/a) (or the scaling in front.csv)
-    beside the Martin & Moyce (1952) series of the reference file."""
+    """Dam break: surge front Z = x/a against T = n t sqrt(g/a) (the scaling in front.csv) beside
+    the Martin & Moyce (1952) series of the reference file: those of column aspect n2 (height over
+    width, M&M's n^2) when given, else every series."""
     d = read_csv(front_csv)
     fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
     ax.plot(d["T"], d["Z"], "-", lw=2, label="SPH (this run)")
-    ref = np.genfromtxt(reference_csv, delimiter=",", names=True, comments="#", dtype=None, encoding="utf-8")
+    ref = read_csv(reference_csv)
     if n2 is not None:
-        ref = ref[np.isclose(ref["n2"], n2)]
+        chosen = ref[np.isclose(ref["n2"], n2)]
+        if chosen.size == 0:
+            print(f"twophase_sph_plot: no Martin & Moyce series of n2 = {n2:g} in {reference_csv} (it has n2 = "
+                  + ", ".join(f"{v:g}" for v in np.unique(ref["n2"])) + "): the run is drawn alone", file=sys.stderr)
+        ref = chosen
     for series in np.unique(ref["series"]):
         rows = ref[ref["series"] == series]
         ax.plot(rows["T"], rows["Z"], "o", ms=5, mfc="none", label=f"Martin & Moyce (1952), {series}")
@@ -67,6 +100,25 @@ def plot_dam_break_front(front_csv, reference_csv, out, n2=None):
     ax.set_ylabel(r"surge front $Z = x/a$ (-)")
     ax.legend(fontsize=8)
     ax.set_title("dam break: surge front")
+    return _finish(fig, out)
+
+
+def plot_lock_exchange_front(front_csv, out, summary_json=None):
+    """Lock exchange: front position against time beside the Boussinesq slumping speed
+    U = ½ sqrt(g' H) (Shin, Dalziel & Linden 2004, from summary.json), drawn through the first row."""
+    d = read_csv(front_csv)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
+    ax.plot(d["t"], d["front_x"], "o-", ms=3,
+            label="SPH front (bottom quarter, $\\alpha_s \\geq \\alpha_{lock}/2$)")
+    if summary_json and Path(summary_json).exists():
+        speed = json.loads(Path(summary_json).read_text()).get("boussinesq_front_speed")
+        if speed:
+            ax.plot(d["t"], d["front_x"][0] + speed * (d["t"] - d["t"][0]), "k--",
+                    label=f"$\\frac{{1}}{{2}}\\sqrt{{g'H}}$ = {speed:.3g} m/s")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("front position x (m)")
+    ax.legend(fontsize=8)
+    ax.set_title("lock exchange: gravity-current front")
     return _finish(fig, out)
 
 
