@@ -146,8 +146,7 @@ if(TWOPHASE_SPH_ENABLE_TESTS)
            COMMAND lock_exchange --dx 0.02 --t-end 0.3 --fit-from 0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/example_lock_exchange)
   set_tests_properties(example_lock_exchange PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE"
                        PASS_REGULAR_EXPRESSION "Fr = ")
-  add_test(NAME example_lock_exchange_rejects_bad_input COMMAND lock_exchange --alpha-lock 0.9)
-  set_tests_properties(example_lock_exchange_rejects_bad_input PROPERTIES
-                       LABELS "example" PASS_REGULAR_EXPRESSION "--alpha-lock must be in")
+  twophase_sph_example_cli_tests(lock_exchange alpha-lock 0.9 "--alpha-lock: Value 0.9 not in range"
+                                 "dx = 0.02\nt-end = 0.01\n" "t-end=0.01")
 endif()
 include(${PROJECT_SOURCE_DIR}/python/plot_tests.cmake)

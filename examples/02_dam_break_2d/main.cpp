@@ -3,7 +3,8 @@
 // SPH with dynamic boundary particles, on the default backend.
 //
 // Writes into --out:
-//   front.csv          t, surge-front position x_f (leading fluid particle), T = t sqrt(2g/a),
+//   front.csv          t, surge-front position x_f (leading fluid particle), T = n t sqrt(g/a)
+//                      (Martin & Moyce's time, n² = column height / width a: 2 by default),
 //                      Z = x_f / a, kinetic energy, fluid mass
 //   summary.json       parameters, particles, steps, wall time, particle-steps per second
 //   config.toml        every option's effective value: rerun it with --config config.toml
@@ -11,7 +12,8 @@
 //                      with units and the run's parameters as attributes: open dam_break.xdmf in
 //                      ParaView (Xdmf3ReaderS) as a time series
 //   checkpoint.h5      (with HDF5) the full state at the end, for --restart
-// Pictures (frames coloured by speed, an animation, the front against Martin & Moyce):
+// Pictures (frames coloured by speed, an animation, the front against the Martin & Moyce series
+// of the same n²):
 //   PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo <out>
 // Run with --help for the parameters. A blow-up stops the run with a diagnostic; the snapshots
 // already written stay valid (each is written to a temporary file and renamed).
@@ -27,6 +29,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
@@ -89,7 +92,8 @@ int main(int argc, char** argv) try {
   std::ofstream csv(dir / "front.csv", restart.empty() ? std::ios::trunc : std::ios::app);
   if (!csv) throw std::runtime_error("cannot write " + (dir / "front.csv").string());
   if (restart.empty()) csv << "t,front_x,T,Z,kinetic_energy,fluid_mass\n";
-  const double tscale = std::sqrt(2 * 9.81 / a);
+  const double n2 = height / a;  // Martin & Moyce's column aspect n²
+  const double tscale = std::sqrt(n2 * 9.81 / a);
   std::cout << "dam_break_2d: " << scene.size() << " particles (" << scene.count(f::particle_kind::fluid)
             << " water), dx = " << dx << " m, c0 = " << p.eos.c0 << " m/s, device system " << tps::device_system_name()
             << " on " << tps::device_name() << "\n";
@@ -130,6 +134,7 @@ int main(int argc, char** argv) try {
   js["particles"] = scene.size();
   js["dx"] = dx;
   js["h_over_dx"] = h_over_dx;
+  js["column_aspect_n2"] = n2;
   js["steps"] = sim.step_count();
   js["t_end"] = double(sim.time());
   examples::put_number(js, "wall_seconds", wall, "no wall time measured");
@@ -139,7 +144,9 @@ int main(int argc, char** argv) try {
   examples::write_json(dir / "summary.json", js);
   std::cout << "wrote " << (dir / "front.csv").string() << ", " << frame << " snapshots, summary.json, config.toml in "
             << dir.string() << "\n";
-  examples::print_plot_hint(dir, examples::frames_of_this_build, "--field velocity --reference tests/data/martin_moyce_1952_surge_front.csv");
+  std::ostringstream plot_arguments;
+  plot_arguments << "--field velocity --reference tests/data/martin_moyce_1952_surge_front.csv --n2 " << n2;
+  examples::print_plot_hint(dir, examples::frames_of_this_build, plot_arguments.str());
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "dam_break_2d: error: " << e.what() << "\n";
