@@ -57,8 +57,8 @@ struct pair_counts {
 /// Counts the pairs of the simulation's current state with a cell list of its own, with the
 /// simulation's cells per support radius (the build sorts the particles by cell, as the
 /// simulation's own rebuild at the next step does).
-template <int Dim, class Real, class Physics, class Space, bool TwoPhase>
-pair_counts count_pairs_of(twophase_sph::simulation<Dim, Real, Physics, Space, TwoPhase>& sim) {
+template <int Dim, class Real, class Physics, class Space>
+pair_counts count_pairs_of(twophase_sph::simulation<Dim, Real, Physics, Space>& sim) {
   const int n = sim.particles().size();
   thrust::device_vector<unsigned long long> real(n), checked(n);
   {
@@ -109,8 +109,8 @@ struct step_timing {
 };
 
 /// Times `steps` full steps of `sim` after `warmup` steps (see the file comment).
-template <int Dim, class Real, class Physics, class Space, bool TwoPhase>
-step_timing time_steps(twophase_sph::simulation<Dim, Real, Physics, Space, TwoPhase>& sim, int warmup, int steps,
+template <int Dim, class Real, class Physics, class Space>
+step_timing time_steps(twophase_sph::simulation<Dim, Real, Physics, Space>& sim, int warmup, int steps,
                        int repeats = 1) {
   step_timing t;
   t.steps = steps;
