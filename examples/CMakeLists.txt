@@ -78,6 +78,16 @@ if(TWOPHASE_SPH_ENABLE_TESTS AND TARGET twophase_sph_hdf5)
   endif()
 endif()
 
+twophase_sph_add_example(00_first_scene first_scene)
+if(TWOPHASE_SPH_ENABLE_TESTS)
+  add_test(NAME example_first_scene
+           COMMAND first_scene --dx 0.01 --t-end 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/example_first_scene)
+  set_tests_properties(example_first_scene PROPERTIES LABELS "example" ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE"
+                       PASS_REGULAR_EXPRESSION "t = 0.05[0-9]* s .*sediment volume")
+  twophase_sph_example_cli_tests(first_scene grain-size 1 "--grain-size: Value 1 not in range"
+                                 "t-end = 0\ngrain-size = 0.0003\n" "grain-size=0.0003")
+endif()
+
 twophase_sph_add_example(04_sand_dump_2d sand_dump_2d)
 if(TWOPHASE_SPH_ENABLE_TESTS)
   add_test(NAME example_sand_dump_2d
