@@ -107,8 +107,9 @@ outcome settling(const setting& s) {
 
 template <class Real, template <int, class> class Kernel, class Integrator>
 outcome poiseuille(const setting& s) {
-  using physics = tps::single_phase<tps::kernel<Kernel>, tps::viscosity<tps::closures::laminar_morris>,
-                                    tps::density_diffusion<tps::closures::no_density_diffusion>, tps::integrator<Integrator>>;
+  using physics =
+      tps::single_phase<tps::kernel<Kernel>, tps::viscosity<tps::closures::laminar_morris>,
+                        tps::density_diffusion<tps::closures::no_density_diffusion>, tps::integrator<Integrator>>;
   using sim_t = tps::simulation<2, Real, physics>;
   const double L = 1e-3, nu = 1e-6, F = 1e-4, dx = L / s.resolution, u_max = F * L * L / (8 * nu);
   typename sim_t::parameters p;
@@ -127,7 +128,8 @@ outcome poiseuille(const setting& s) {
   for (int i = 0; i < h.size(); ++i) {
     if (h.template component<f::kind>()[i] != 0) continue;
     const double z = h.template component<f::position>(1)[i], u = h.template component<f::velocity>(0)[i];
-    o.error = std::max(o.error, std::abs(u - tps::reference::poiseuille_velocity(z, double(sim.time()), L, nu, F)) / u_max);
+    o.error = std::max(o.error,
+                       std::abs(u - tps::reference::poiseuille_velocity(z, double(sim.time()), L, nu, F)) / u_max);
   }
   o.metric = "max |u - series| / u_max at t 0.2 s";
   return o;
@@ -183,7 +185,8 @@ double martin_moyce_front_speed() {
   const std::string data = tps::reference::data_folder(TWOPHASE_SPH_TEST_DATA_DIR);
   const std::string table = data + "/martin_moyce_1952_surge_front.csv";
   for (const auto& r : tps::reference::read_csv_rows(table))
-    if (r.size() > 4 && r[0] == "mm1952_table2_n2_2_a2.25in") T.push_back(std::stod(r[3])), Z.push_back(std::stod(r[4]));
+    if (r.size() > 4 && r[0] == "mm1952_table2_n2_2_a2.25in")
+      T.push_back(std::stod(r[3])), Z.push_back(std::stod(r[4]));
   if (T.size() != 15)
     throw std::runtime_error("martin_moyce_1952_surge_front.csv: expected the 15 rows of Table 2, found " +
                              std::to_string(T.size()) + " (set TWOPHASE_SPH_TEST_DATA to the tests/data folder)");
@@ -196,8 +199,10 @@ outcome dam_break(const setting& s) {
   const double a = 0.146, g = 9.81;
   tps::scenes::tank_geometry<Real> geo;
   geo.dx = Real(a / s.resolution);
-  geo.water_length = Real(a), geo.water_height = Real(2 * a), geo.tank_length = Real(4 * a), geo.tank_height = Real(4 * a);
-  geo.wall_layers = int(std::ceil(Kernel<2, double>(s.h_over_dx * a / s.resolution).support_radius() * s.resolution / a)) + 1;
+  geo.water_length = Real(a), geo.water_height = Real(2 * a), geo.tank_length = Real(4 * a),
+  geo.tank_height = Real(4 * a);
+  geo.wall_layers =
+      int(std::ceil(Kernel<2, double>(s.h_over_dx * a / s.resolution).support_radius() * s.resolution / a)) + 1;
   typename sim_t::parameters p;
   p.h_over_dx = Real(s.h_over_dx), p.cfl = Real(s.cfl);
   p.eos.c0 = Real(10 * std::sqrt(2 * g * 2 * a));
@@ -232,7 +237,8 @@ outcome run_single_phase_case(const setting& s) {
 template <class Real, template <int, class> class Kernel>
 outcome run_case(const setting& s) {
   if (s.case_name == "settling") return settling<Real, Kernel>(s);
-  if (s.integrator == "predictor_corrector") return run_single_phase_case<Real, Kernel, tps::integrators::predictor_corrector>(s);
+  if (s.integrator == "predictor_corrector")
+    return run_single_phase_case<Real, Kernel, tps::integrators::predictor_corrector>(s);
   if (s.integrator == "symplectic") return run_single_phase_case<Real, Kernel, tps::integrators::symplectic>(s);
   throw std::invalid_argument("--integrators takes predictor_corrector, symplectic (got " + s.integrator + ")");
 }
@@ -245,9 +251,10 @@ int main(int argc, char** argv) try {
   std::vector<int> resolutions = {20, 40}, filters = {10};
   std::vector<double> ratios = {1.3, 2.0}, cfls = {0.2};
   std::string out = "accuracy_benchmark.csv";
-  CLI::App app{"accuracy_benchmark: run time against error, one CSV row per run (the file comment of "
-               "benchmarks/accuracy/accuracy_benchmark.cpp explains each case and its error)",
-               "accuracy_benchmark"};
+  CLI::App app{
+      "accuracy_benchmark: run time against error, one CSV row per run (the file comment of "
+      "benchmarks/accuracy/accuracy_benchmark.cpp explains each case and its error)",
+      "accuracy_benchmark"};
   examples::set_conventions(app);
   app.add_option("--cases", cases, "cases, comma-separated")
       ->delimiter(',')
@@ -289,27 +296,30 @@ int main(int argc, char** argv) try {
           for (const auto& pr : precisions)
             for (double cf : cfls)
               for (int fp : (c == "settling" ? filters : std::vector<int>{0}))
-                for (const auto& in : (c == "settling" ? std::vector<std::string>{"predictor_corrector"} : integrators)) {
-                const setting s{c, k, pr, r, q, cf, fp, in};
-                outcome o;
-                auto pick = [&](auto real_tag) {
-                  using Real = decltype(real_tag);
-                  if (k == "wendland_c2") return run_case<Real, tps::kernels::wendland_c2>(s);
-                  if (k == "quintic_spline") return run_case<Real, tps::kernels::quintic_spline>(s);
-                  throw std::invalid_argument("--kernels takes wendland_c2, quintic_spline");
-                };
-                if (pr == "float") o = pick(float{});
-                else if (pr == "double") o = pick(double{});
-                else throw std::invalid_argument("--precision takes float, double");
-                csv << c << ',' << r << ',' << q << ',' << k << ',' << pr << ',' << cf << ',' << fp << ',' << in << ','
-                    << tps::device_system_name() << ",\"" << tps::device_name() << "\"," << o.particles << ','
-                    << o.steps << ',' << o.wall << ',' << double(o.particles) * o.steps / o.wall << ',' << o.error
-                    << ",\"" << o.metric << "\"\n"
-                    << std::flush;
-                std::printf("%-11s res %3d h/dx %.1f %-14s %-6s cfl %.2f filter %2d %-19s: N %6ld, %6ld steps, %8.2f s, error %.4g\n",
-                            c.c_str(), r, q, k.c_str(), pr.c_str(), cf, fp, in.c_str(), o.particles, o.steps, o.wall, o.error);
-                std::fflush(stdout);
-              }
+                for (const auto& in :
+                     (c == "settling" ? std::vector<std::string>{"predictor_corrector"} : integrators)) {
+                  const setting s{c, k, pr, r, q, cf, fp, in};
+                  outcome o;
+                  auto pick = [&](auto real_tag) {
+                    using Real = decltype(real_tag);
+                    if (k == "wendland_c2") return run_case<Real, tps::kernels::wendland_c2>(s);
+                    if (k == "quintic_spline") return run_case<Real, tps::kernels::quintic_spline>(s);
+                    throw std::invalid_argument("--kernels takes wendland_c2, quintic_spline");
+                  };
+                  if (pr == "float") o = pick(float{});
+                  else if (pr == "double") o = pick(double{});
+                  else throw std::invalid_argument("--precision takes float, double");
+                  csv << c << ',' << r << ',' << q << ',' << k << ',' << pr << ',' << cf << ',' << fp << ',' << in
+                      << ',' << tps::device_system_name() << ",\"" << tps::device_name() << "\"," << o.particles << ','
+                      << o.steps << ',' << o.wall << ',' << double(o.particles) * o.steps / o.wall << ',' << o.error
+                      << ",\"" << o.metric << "\"\n"
+                      << std::flush;
+                  std::printf(
+                      "%-11s res %3d h/dx %.1f %-14s %-6s cfl %.2f filter %2d %-19s: N %6ld, %6ld steps, %8.2f s, error %.4g\n",
+                      c.c_str(), r, q, k.c_str(), pr.c_str(), cf, fp, in.c_str(), o.particles, o.steps, o.wall,
+                      o.error);
+                  std::fflush(stdout);
+                }
   std::cout << "wrote " << out << "\n";
   return 0;
 } catch (const std::exception& e) {

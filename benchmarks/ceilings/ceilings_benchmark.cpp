@@ -89,7 +89,8 @@ int main(int argc, char** argv) try {
   const std::string card = tps::device_name();
   std::cout << "ceilings_benchmark on " << card << " (" << tps::device_system_name() << ")\n";
   auto row = [&](const char* name, double value, const char* unit, long long n) {
-    csv << name << ',' << value << ',' << unit << ',' << n << ',' << tps::device_system_name() << ",\"" << card << "\"\n"
+    csv << name << ',' << value << ',' << unit << ',' << n << ',' << tps::device_system_name() << ",\"" << card
+        << "\"\n"
         << std::flush;
     std::printf("%-8s %10.1f %s (N = %lld)\n", name, value, unit, n);
   };
@@ -97,7 +98,9 @@ int main(int argc, char** argv) try {
   // stream
   const long long n = (long long)(stream_mb * 1024 * 1024 / 4);
   thrust::device_vector<float> x(n, 1.0f), y(n);
-  const double ts = best_of(repeats, [&] { thrust::transform(tps::memory::device::policy(), x.begin(), x.end(), y.begin(), scale{1.0001f}); });
+  const double ts = best_of(repeats, [&] {
+    thrust::transform(tps::memory::device::policy(), x.begin(), x.end(), y.begin(), scale{1.0001f});
+  });
   row("stream", 8.0 * double(n) / ts / 1e9, "GB/s", n);
 
   // gather within cache-sized windows
@@ -110,14 +113,15 @@ int main(int argc, char** argv) try {
     std::shuffle(h_idx.begin() + base, h_idx.begin() + e, rng);
   }
   thrust::device_vector<int> idx(h_idx);
-  const double tg = best_of(repeats, [&] { thrust::gather(tps::memory::device::policy(), idx.begin(), idx.end(), x.begin(), y.begin()); });
+  const double tg = best_of(
+      repeats, [&] { thrust::gather(tps::memory::device::policy(), idx.begin(), idx.end(), x.begin(), y.begin()); });
   row("gather", 12.0 * double(n) / tg / 1e9, "GB/s", n);  // index 4 B + value 4 B read, 4 B written
 
   // FP32 FMA chains
   const int threads = int(std::min<long long>(n, 1 << 22));
   const double tf = best_of(repeats, [&] {
-    thrust::for_each(tps::memory::device::policy(), thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(threads),
-                     fma_chains{thrust::raw_pointer_cast(y.data()), chain});
+    thrust::for_each(tps::memory::device::policy(), thrust::counting_iterator<int>(0),
+                     thrust::counting_iterator<int>(threads), fma_chains{thrust::raw_pointer_cast(y.data()), chain});
   });
   row("fma", 2.0 * 16.0 * double(chain) * threads / tf / 1e9, "GFLOP/s", threads);
   std::cout << "wrote " << out << "\n";

@@ -11,9 +11,9 @@
 // (--cells-per-support 1,2 sweeps it). Timing starts from rest, so later steps of a real run (with a
 // developed flow) cost somewhat more per step.
 #include <twophase_sph/physics/single_phase.hpp>
+#include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/scenes/tank_scenes.hpp>
 #include <twophase_sph/simulation.hpp>
-#include <twophase_sph/scenes/sediment_scenes.hpp>
 #include <twophase_sph/two_phase_simulation.hpp>
 
 #include "../../examples/common/options.hpp"
@@ -59,7 +59,6 @@ using physics_two_phase_sps = tuned<tps::two_phase, tps::turbulence<c::damped_sm
 using physics_two_phase_full = tuned<tps::two_phase, tps::sediment_pressure<c::contact_and_collision_pressure>,
                                      tps::turbulence<c::damped_smagorinsky>>;
 
-
 template <class physics>
 void run_variant(const std::string& variant, const std::string& which, const std::vector<double>& dxs,
                  const std::vector<double>& ratios, const std::vector<int>& cells_per_support, int warmup, int steps,
@@ -67,36 +66,41 @@ void run_variant(const std::string& variant, const std::string& which, const std
   using sim_t = tps::simulation<3, Real, physics>;
   for (double dx : dxs)
     for (double r : ratios)
-    for (int cps : cells_per_support) {
-      if (which != "spheric_test2" && which != "dualsphysics")
-        throw std::invalid_argument("--case must be spheric_test2 or dualsphysics");
-      const bool dsph = which == "dualsphysics";
-      // DualSPHysics' case: c0 = 20 sqrt(g 0.3), one wall layer (as DualSPHysics' 01_DamBreak)
-      auto scene = dsph ? tps::scenes::dualsphysics_dam_break<Real>(Real(dx)) : tps::scenes::spheric_test2<Real>(Real(dx));
-      if constexpr (physics::is_two_phase) {
-        if (sediment > 0) tps::scenes::set_sediment<3, Real>(scene, [=](const tps::vec<3, Real>&) { return sediment; }, 1000, 2650);
+      for (int cps : cells_per_support) {
+        if (which != "spheric_test2" && which != "dualsphysics")
+          throw std::invalid_argument("--case must be spheric_test2 or dualsphysics");
+        const bool dsph = which == "dualsphysics";
+        // DualSPHysics' case: c0 = 20 sqrt(g 0.3), one wall layer (as DualSPHysics' 01_DamBreak)
+        auto scene = dsph ? tps::scenes::dualsphysics_dam_break<Real>(Real(dx))
+                          : tps::scenes::spheric_test2<Real>(Real(dx));
+        if constexpr (physics::is_two_phase) {
+          if (sediment > 0)
+            tps::scenes::set_sediment<3, Real>(
+                scene, [=](const tps::vec<3, Real>&) { return sediment; }, 1000, 2650);
+        }
+        typename sim_t::parameters p;
+        p.h_over_dx = Real(r);
+        p.cells_per_support = cps;
+        p.eos.c0 = Real(dsph ? 20 * std::sqrt(9.81 * 0.3) : 10 * std::sqrt(9.81 * 0.55 * 2));
+        if constexpr (requires { p.viscosity.alpha; }) p.viscosity.alpha = Real(0.1);
+        sim_t sim(scene, p);
+        const auto t = twophase_sph_bench::time_steps(sim, warmup, steps);
+        const int n = t.n;
+        const auto ph = t.phases_per_step();
+        csv << which << ',' << variant << ',' << sediment << ',' << n << ',' << dx << ',' << r << ','
+            << tps::device_system_name() << ",\"" << tps::device_name() << "\",float,wendland_c2," << steps << ','
+            << t.sim_time << ',' << t.wall << ',' << t.particle_steps_per_s() << ',' << t.real_interactions_per_s()
+            << ',' << t.checked_interactions_per_s() << ',' << t.neighbours_per_particle() << ','
+            << t.bytes_per_particle() << ',' << ph.neighbours << ',' << ph.rates << ',' << ph.dt << ',' << ph.integrate
+            << ',' << ph.filter << ',' << ph.health << ',' << p.cells_per_support << '\n'
+            << std::flush;
+        std::printf(
+            "%-12s N=%9d dx=%.4f h/dx=%.1f cells/support %d  %.3e particle-steps/s  %.1f nb/p  %.0f B/p  per step: nb %.2f ms, rates %.2f ms, "
+            "integrate %.2f ms, health %.2f ms\n",
+            variant.c_str(), n, dx, r, p.cells_per_support, t.particle_steps_per_s(), t.neighbours_per_particle(),
+            t.bytes_per_particle(), ph.neighbours * 1e3, ph.rates * 1e3, ph.integrate * 1e3, ph.health * 1e3);
+        std::fflush(stdout);
       }
-      typename sim_t::parameters p;
-      p.h_over_dx = Real(r);
-      p.cells_per_support = cps;
-      p.eos.c0 = Real(dsph ? 20 * std::sqrt(9.81 * 0.3) : 10 * std::sqrt(9.81 * 0.55 * 2));
-      if constexpr (requires { p.viscosity.alpha; }) p.viscosity.alpha = Real(0.1);
-      sim_t sim(scene, p);
-      const auto t = twophase_sph_bench::time_steps(sim, warmup, steps);
-      const int n = t.n;
-      const auto ph = t.phases_per_step();
-      csv << which << ',' << variant << ',' << sediment << ',' << n << ',' << dx << ',' << r << ',' << tps::device_system_name() << ",\""
-          << tps::device_name() << "\",float,wendland_c2," << steps << ',' << t.sim_time << ',' << t.wall << ','
-          << t.particle_steps_per_s() << ',' << t.real_interactions_per_s() << ',' << t.checked_interactions_per_s() << ','
-          << t.neighbours_per_particle() << ',' << t.bytes_per_particle() << ',' << ph.neighbours << ',' << ph.rates << ','
-          << ph.dt << ',' << ph.integrate << ',' << ph.filter << ',' << ph.health << ',' << p.cells_per_support << '\n'
-          << std::flush;
-      std::printf("%-12s N=%9d dx=%.4f h/dx=%.1f cells/support %d  %.3e particle-steps/s  %.1f nb/p  %.0f B/p  per step: nb %.2f ms, rates %.2f ms, "
-                  "integrate %.2f ms, health %.2f ms\n",
-                  variant.c_str(), n, dx, r, p.cells_per_support, t.particle_steps_per_s(), t.neighbours_per_particle(), t.bytes_per_particle(),
-                  ph.neighbours * 1e3, ph.rates * 1e3, ph.integrate * 1e3, ph.health * 1e3);
-      std::fflush(stdout);
-    }
 }
 
 int main(int argc, char** argv) try {
@@ -116,7 +120,8 @@ int main(int argc, char** argv) try {
       ->delimiter(',')
       ->check(examples::finite_number)
       ->check(CLI::Range(1.0, 3.0));
-  app.add_option("--cells-per-support", cells_per_support, "cells per support radius of the neighbour search: 1,2 sweeps it")
+  app.add_option("--cells-per-support", cells_per_support,
+                 "cells per support radius of the neighbour search: 1,2 sweeps it")
       ->delimiter(',')
       ->check(CLI::IsMember({1, 2}));
   app.add_option("--steps", steps, "timed steps")->check(CLI::Range(1, 10000000));
@@ -125,7 +130,8 @@ int main(int argc, char** argv) try {
   app.add_option("--physics", variant, "the physics variant")
       ->check(CLI::IsMember({"base", "sps", "laminar", "no_diffusion", "shepard", "two_phase", "two_phase_no_filter",
                              "two_phase_contact", "two_phase_sps", "two_phase_full"}));
-  examples::add_real(app, "--sediment", sediment, 0.0, 0.599, "sediment fraction of the water for the two-phase physics");
+  examples::add_real(app, "--sediment", sediment, 0.0, 0.599,
+                     "sediment fraction of the water for the two-phase physics");
   app.add_option("--out", out, "CSV file");
   if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
   std::ofstream csv(out);
@@ -135,7 +141,8 @@ int main(int argc, char** argv) try {
          "t_neighbours,t_rates,t_dt,t_integrate,t_filter,t_health,cells_per_support\n";
   std::cout << "dam_break_3d_benchmark (SPHERIC test 2) on " << tps::device_name() << " (" << tps::device_system_name()
             << ")\n";
-  auto go = [&](auto tag) { run_variant<decltype(tag)>(variant, which, dxs, ratios, cells_per_support, warmup, steps, csv, sediment);
+  auto go = [&](auto tag) {
+    run_variant<decltype(tag)>(variant, which, dxs, ratios, cells_per_support, warmup, steps, csv, sediment);
   };
   if (variant == "base") go(physics_base{});
   else if (variant == "sps") go(physics_sps{});
@@ -147,7 +154,9 @@ int main(int argc, char** argv) try {
   else if (variant == "two_phase_contact") go(physics_two_phase_contact{});
   else if (variant == "two_phase_sps") go(physics_two_phase_sps{});
   else if (variant == "two_phase_full") go(physics_two_phase_full{});
-  else throw std::invalid_argument("--physics must be base, sps, laminar, no_diffusion, shepard, two_phase, two_phase_no_filter, two_phase_contact, two_phase_sps or two_phase_full");
+  else
+    throw std::invalid_argument(
+        "--physics must be base, sps, laminar, no_diffusion, shepard, two_phase, two_phase_no_filter, two_phase_contact, two_phase_sps or two_phase_full");
   std::cout << "wrote " << out << "\n";
   return 0;
 } catch (const std::exception& e) {

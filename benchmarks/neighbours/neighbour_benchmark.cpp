@@ -49,7 +49,8 @@ struct args {
 
 /// The command line; nullopt after a valid one, else the exit code (0 after --help, 2 on bad input).
 std::optional<int> parse(int argc, char** argv, args& a) {
-  CLI::App app{"neighbour_benchmark: cost of the neighbour structure (build) and of one neighbour pass", "neighbour_benchmark"};
+  CLI::App app{"neighbour_benchmark: cost of the neighbour structure (build) and of one neighbour pass",
+               "neighbour_benchmark"};
   examples::set_conventions(app);
   std::vector<double> sizes(a.sizes.begin(), a.sizes.end());  // read as reals: 1e6 is a size
   app.add_option("--sizes", sizes, "particle counts N, comma-separated")
@@ -61,7 +62,8 @@ std::optional<int> parse(int argc, char** argv, args& a) {
       ->delimiter(',')
       ->check(examples::finite_number)
       ->check(CLI::Range(1.0, 3.0));
-  app.add_option("--repeats", a.repeats, "timed runs per configuration (the median is kept)")->check(CLI::Range(1, 1000));
+  app.add_option("--repeats", a.repeats, "timed runs per configuration (the median is kept)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--out", a.out, "CSV file");
   if (const auto rc = examples::parse_command_line(app, argc, argv)) return rc;
   a.sizes.assign(sizes.begin(), sizes.end());
@@ -76,9 +78,8 @@ struct density_pass {
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
     Real rho = 0;
     const Real* m = p.template data<f::mass>();
-    cells.for_each_neighbour(cells.position(a), [&](int b, const tps::vec<Dim, Real>&, Real r2) {
-      rho += m[b] * kernel.w(std::sqrt(r2));
-    });
+    cells.for_each_neighbour(
+        cells.position(a), [&](int b, const tps::vec<Dim, Real>&, Real r2) { rho += m[b] * kernel.w(std::sqrt(r2)); });
     tps::ref<f::density>(p, a) = rho;
   }
 };
@@ -185,13 +186,14 @@ void run(long n_target, double h_over_dx, int repeats, std::ostream& csv) {
   const unsigned long long checked_pairs = thrust::reduce(checked.begin(), checked.end(), 0ull);
   const double bytes = double(particles.memory_bytes() + cells.memory_bytes()) / double(n);
   const double tb = median(build_t), tp = median(pass_t);
-  csv << n << ',' << Dim << ',' << tps::device_system_name() << ",\"" << tps::device_name() << "\"," << Order::name << ','
-      << h_over_dx << ",float," << tb << ',' << tb / n * 1e9 << ',' << tp << ',' << tp / n * 1e9 << ',' << first_build
-      << ',' << real_pairs << ',' << checked_pairs << ',' << double(checked_pairs) / double(real_pairs) << ','
-      << double(real_pairs) / tp << ',' << double(checked_pairs) / tp << ',' << bytes << '\n';
-  std::printf("%dD N=%-9ld h/dx=%.1f %-6s build %8.3f ms (%6.2f ns/p)  pass %8.3f ms (%6.2f ns/p)  %.1f nb/p  %.2f checked/real  %.0f B/p\n",
-              Dim, n, h_over_dx, Order::name, tb * 1e3, tb / n * 1e9, tp * 1e3, tp / n * 1e9,
-              double(real_pairs) / n, double(checked_pairs) / double(real_pairs), bytes);
+  csv << n << ',' << Dim << ',' << tps::device_system_name() << ",\"" << tps::device_name() << "\"," << Order::name
+      << ',' << h_over_dx << ",float," << tb << ',' << tb / n * 1e9 << ',' << tp << ',' << tp / n * 1e9 << ','
+      << first_build << ',' << real_pairs << ',' << checked_pairs << ',' << double(checked_pairs) / double(real_pairs)
+      << ',' << double(real_pairs) / tp << ',' << double(checked_pairs) / tp << ',' << bytes << '\n';
+  std::printf(
+      "%dD N=%-9ld h/dx=%.1f %-6s build %8.3f ms (%6.2f ns/p)  pass %8.3f ms (%6.2f ns/p)  %.1f nb/p  %.2f checked/real  %.0f B/p\n",
+      Dim, n, h_over_dx, Order::name, tb * 1e3, tb / n * 1e9, tp * 1e3, tp / n * 1e9, double(real_pairs) / n,
+      double(checked_pairs) / double(real_pairs), bytes);
   std::fflush(stdout);
 }
 

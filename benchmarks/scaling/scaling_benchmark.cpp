@@ -45,8 +45,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -58,8 +58,8 @@ using Real = float;
 
 using physics_single_phase = tps::single_phase<>;
 using physics_two_phase = tps::two_phase<>;
-using physics_two_phase_full = tps::two_phase<tps::sediment_pressure<c::contact_and_collision_pressure>,
-                                              tps::turbulence<c::damped_smagorinsky>>;
+using physics_two_phase_full =
+    tps::two_phase<tps::sediment_pressure<c::contact_and_collision_pressure>, tps::turbulence<c::damped_smagorinsky>>;
 
 namespace {
 
@@ -89,7 +89,8 @@ std::optional<int> parse(int argc, char** argv, options& o) {
   examples::add_real(app, "--h-over-dx", o.h_over_dx, 1.0, 3.0, "smoothing length over spacing");
   app.add_option("--steps", o.steps, "timed steps")->check(CLI::Range(1, 1000000));
   app.add_option("--warmup", o.warmup, "steps before timing")->check(CLI::Range(0, 1000000));
-  app.add_option("--repeats", o.repeats, "timed runs of --steps steps each, the fastest kept")->check(CLI::Range(1, 100));
+  app.add_option("--repeats", o.repeats, "timed runs of --steps steps each, the fastest kept")
+      ->check(CLI::Range(1, 100));
   examples::add_real(app, "--sediment", o.sediment, 0.0, 0.599, "sediment fraction in the water of the two-phase runs");
   app.add_option("--out", o.out, "CSV output")->check([](const std::string& v) {
     return v.empty() ? std::string("needs a file name") : std::string();
@@ -135,7 +136,7 @@ double dx_for(double n) {
     double a = (n1 * std::pow(s2, Dim - 1) - n2 * std::pow(s1, Dim - 1)) / det;
     double b = (std::pow(s1, Dim) * n2 - std::pow(s2, Dim) * n1) / det;
     if (!(a > 0) || b < 0) a = n1 / std::pow(s1, Dim), b = 0;  // N ∝ dx^-Dim
-    double lo = 1e-6 * s1, hi = 1e6 * s1;  // the model is increasing in s
+    double lo = 1e-6 * s1, hi = 1e6 * s1;                      // the model is increasing in s
     for (int it = 0; it < 200; ++it) {
       const double mid = std::sqrt(lo * hi);
       (a * std::pow(mid, Dim) + b * std::pow(mid, Dim - 1) < target ? lo : hi) = mid;
@@ -172,15 +173,16 @@ void run_config(const std::string& physics_name, double n_target, const options&
   auto scene = dam_break<Dim>::build(dx);
   if (o.dry_run) {
     const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("[%d/%d] %dD %-14s N=%10d (target %.3g, %+.2f%%, %4.1f%% fluid) dx=%.4g  (dx and scene %.1f s)\n", index,
-                total, Dim, physics_name.c_str(), scene.size(), n_target, 100.0 * (scene.size() / n_target - 1),
+    std::printf("[%d/%d] %dD %-14s N=%10d (target %.3g, %+.2f%%, %4.1f%% fluid) dx=%.4g  (dx and scene %.1f s)\n",
+                index, total, Dim, physics_name.c_str(), scene.size(), n_target, 100.0 * (scene.size() / n_target - 1),
                 100.0 * scene.count(tps::fields::particle_kind::fluid) / scene.size(), dx, setup);
     return;
   }
   const double sediment = Physics::is_two_phase ? o.sediment : 0.0;
   if constexpr (Physics::is_two_phase) {
     const double a = sediment;
-    tps::scenes::set_sediment<Dim, Real>(scene, [a](const tps::vec<Dim, Real>&) { return a; }, 1000, 2650);
+    tps::scenes::set_sediment<Dim, Real>(
+        scene, [a](const tps::vec<Dim, Real>&) { return a; }, 1000, 2650);
   }
   const int n_fluid = scene.count(tps::fields::particle_kind::fluid);
   typename sim_t::parameters p;
@@ -192,19 +194,20 @@ void run_config(const std::string& physics_name, double n_target, const options&
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto t = twophase_sph_bench::time_steps(sim, o.warmup, o.steps, o.repeats);
   const auto ph = t.phases_per_step();
-  csv << Dim << ',' << dam_break<Dim>::name << ',' << physics_name << ',' << sediment << ',' << t.n << ',' << n_fluid << ','
-      << n_target << ',' << dx << ',' << o.h_over_dx << ',' << tps::device_system_name() << ",\"" << tps::device_name()
-      << "\",float," << sim_t::kernel_type::name << ',' << o.steps << ',' << o.repeats << ',' << t.sim_time << ',' << t.wall << ','
-      << t.seconds_per_step() << ',' << t.particle_steps_per_s() << ',' << t.real_interactions_per_s() << ','
-      << t.checked_interactions_per_s() << ',' << t.neighbours_per_particle() << ',' << t.bytes_per_particle() << ','
-      << ph.neighbours << ',' << ph.rates << ',' << ph.dt << ',' << ph.integrate << ',' << ph.filter << ',' << ph.health
-      << ',' << setup << ',' << t.cpu_per_wall() << '\n'
+  csv << Dim << ',' << dam_break<Dim>::name << ',' << physics_name << ',' << sediment << ',' << t.n << ',' << n_fluid
+      << ',' << n_target << ',' << dx << ',' << o.h_over_dx << ',' << tps::device_system_name() << ",\""
+      << tps::device_name() << "\",float," << sim_t::kernel_type::name << ',' << o.steps << ',' << o.repeats << ','
+      << t.sim_time << ',' << t.wall << ',' << t.seconds_per_step() << ',' << t.particle_steps_per_s() << ','
+      << t.real_interactions_per_s() << ',' << t.checked_interactions_per_s() << ',' << t.neighbours_per_particle()
+      << ',' << t.bytes_per_particle() << ',' << ph.neighbours << ',' << ph.rates << ',' << ph.dt << ',' << ph.integrate
+      << ',' << ph.filter << ',' << ph.health << ',' << setup << ',' << t.cpu_per_wall() << '\n'
       << std::flush;
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("[%d/%d] %dD %-14s N=%10d (target %.3g, %4.1f%% fluid) dx=%.3g  %.4g s/step  %.3e particle-steps/s  "
-              "%.1f nb/p  %.0f B/p  cpu/wall %.2f  (setup %.1f s, config %.1f s)\n",
-              index, total, Dim, physics_name.c_str(), t.n, n_target, 100.0 * n_fluid / t.n, dx, t.seconds_per_step(),
-              t.particle_steps_per_s(), t.neighbours_per_particle(), t.bytes_per_particle(), t.cpu_per_wall(), setup, total_s);
+  std::printf(
+      "[%d/%d] %dD %-14s N=%10d (target %.3g, %4.1f%% fluid) dx=%.3g  %.4g s/step  %.3e particle-steps/s  "
+      "%.1f nb/p  %.0f B/p  cpu/wall %.2f  (setup %.1f s, config %.1f s)\n",
+      index, total, Dim, physics_name.c_str(), t.n, n_target, 100.0 * n_fluid / t.n, dx, t.seconds_per_step(),
+      t.particle_steps_per_s(), t.neighbours_per_particle(), t.bytes_per_particle(), t.cpu_per_wall(), setup, total_s);
   std::fflush(stdout);
 }
 
@@ -233,7 +236,8 @@ int main(int argc, char** argv) {
            "neighbours_per_particle,bytes_per_particle,t_neighbours,t_rates,t_dt,t_integrate,t_filter,t_health,setup_s,cpu_per_wall\n"
         << std::flush;
     std::cout << "scaling_benchmark on " << tps::device_name() << " (" << tps::device_system_name() << "), h/dx "
-              << o.h_over_dx << ", " << o.warmup << " warm-up + " << o.steps << " timed steps (fastest of " << o.repeats << ")\n";
+              << o.h_over_dx << ", " << o.warmup << " warm-up + " << o.steps << " timed steps (fastest of " << o.repeats
+              << ")\n";
     const int total = int(o.dims.size() * o.physics.size() * o.n_targets.size());
     int index = 0;
     for (int d : o.dims) {

@@ -82,14 +82,14 @@ struct phase_seconds {
 
 /// The measurements of one configuration (see the file comment).
 struct step_timing {
-  int n = 0;                 ///< particles (fluid and wall)
-  int steps = 0;             ///< timed steps (each of the two runs)
-  double sim_time = 0;       ///< simulated seconds covered by the timed run
-  double wall = 0;           ///< wall seconds of the timed run (no phase timing)
-  double cpu = 0;            ///< process CPU seconds (all threads) during that run
-  pair_counts pairs;         ///< pairs of one force evaluation, after the warm-up
-  phase_seconds phases;      ///< the phase-timed run, summed over its steps
-  std::size_t bytes = 0;     ///< device bytes held by the simulation (after the runs)
+  int n = 0;              ///< particles (fluid and wall)
+  int steps = 0;          ///< timed steps (each of the two runs)
+  double sim_time = 0;    ///< simulated seconds covered by the timed run
+  double wall = 0;        ///< wall seconds of the timed run (no phase timing)
+  double cpu = 0;         ///< process CPU seconds (all threads) during that run
+  pair_counts pairs;      ///< pairs of one force evaluation, after the warm-up
+  phase_seconds phases;   ///< the phase-timed run, summed over its steps
+  std::size_t bytes = 0;  ///< device bytes held by the simulation (after the runs)
 
   double seconds_per_step() const { return wall / steps; }
   double particle_steps_per_s() const { return double(n) * steps / wall; }
@@ -103,8 +103,8 @@ struct step_timing {
   double cpu_per_wall() const { return cpu / wall; }
   /// Seconds per step of each phase.
   phase_seconds phases_per_step() const {
-    return {phases.neighbours / steps, phases.rates / steps, phases.dt / steps,
-            phases.integrate / steps, phases.filter / steps, phases.health / steps};
+    return {phases.neighbours / steps, phases.rates / steps,  phases.dt / steps,
+            phases.integrate / steps,  phases.filter / steps, phases.health / steps};
   }
 };
 

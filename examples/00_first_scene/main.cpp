@@ -74,8 +74,9 @@ int main(int argc, char** argv) try {
     next += 0.05;
   });
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
-  std::cout << "wrote " << out << "/first_scene.xdmf; pictures: PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo "
-            << out << "\n";
+  std::cout << "wrote " << out
+            << "/first_scene.xdmf; pictures: PYTHONPATH=python /usr/bin/python3 -m twophase_sph_plot demo " << out
+            << "\n";
 #else
   std::cout << "built without HDF5: no snapshots (frames and ParaView need HDF5)\n";
 #endif

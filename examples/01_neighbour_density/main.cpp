@@ -124,8 +124,9 @@ int main(int argc, char** argv) try {
   auto t1 = clock::now();
   thrust::device_vector<int> neighbours(n);
   auto pv = particles.view();
-  thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                   density_sum<decltype(pv)>{pv, cells.view(particles), kernel, thrust::raw_pointer_cast(neighbours.data())});
+  thrust::for_each(
+      thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+      density_sum<decltype(pv)>{pv, cells.view(particles), kernel, thrust::raw_pointer_cast(neighbours.data())});
   tps::check_device("density_sum");
   auto t2 = clock::now();
   const double build_s = std::chrono::duration<double>(t1 - t0).count();
@@ -169,11 +170,12 @@ int main(int argc, char** argv) try {
       count[i] = std::uint32_t(nb[i]);
     }
     tps::io::snapshot_series series(out_dir, "neighbour_density");
-    series.set_run_attributes(examples::run_attributes(app, "neighbour_density", std::string(kernel_t::name) + " density sum, double"));
-    series.write(0.0, 0, std::size_t(n), Dim, std::span<const Real>(xy),
-                 {tps::io::snapshot_field::scalar("density", rho, "kg/m^3"),
-                  tps::io::snapshot_field::scalar("kind", kind, "1"),
-                  tps::io::snapshot_field::scalar("neighbours", count, "1")});
+    series.set_run_attributes(
+        examples::run_attributes(app, "neighbour_density", std::string(kernel_t::name) + " density sum, double"));
+    series.write(
+        0.0, 0, std::size_t(n), Dim, std::span<const Real>(xy),
+        {tps::io::snapshot_field::scalar("density", rho, "kg/m^3"), tps::io::snapshot_field::scalar("kind", kind, "1"),
+         tps::io::snapshot_field::scalar("neighbours", count, "1")});
   }
 #endif
   {

@@ -81,10 +81,13 @@ int main(int argc, char** argv) try {
     return sim_t(ck.particles, scene, p, Real(ck.time), ck.step, Real(ck.dt));
   };
   sim_t sim = make_sim();
-  tps::io::snapshot_series series(dir, "dam_break",
-                                  restart.empty() ? tps::io::snapshot_series::open_mode::truncate : tps::io::snapshot_series::open_mode::resume);
+  tps::io::snapshot_series series(
+      dir, "dam_break",
+      restart.empty() ? tps::io::snapshot_series::open_mode::truncate : tps::io::snapshot_series::open_mode::resume);
   if (!restart.empty()) series.discard_after(double(sim.time()));
-  series.set_run_attributes(examples::run_attributes(app, "dam_break_2d", "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float"));
+  series.set_run_attributes(examples::run_attributes(
+      app, "dam_break_2d",
+      "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float"));
 #else
   if (!restart.empty()) throw std::invalid_argument("--restart needs a build with HDF5");
   sim_t sim(scene, p);

@@ -97,7 +97,9 @@ int main(int argc, char** argv) try {
             << " (rerun with --config)\n";
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   tps::io::snapshot_series series(dir, "spheric_test2", tps::io::snapshot_series::open_mode::truncate);
-  series.set_run_attributes(examples::run_attributes(app, "spheric_test2_3d", "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float"));
+  series.set_run_attributes(examples::run_attributes(
+      app, "spheric_test2_3d",
+      "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float"));
 #endif
   std::ofstream csv(dir / "heights.csv");
   if (!csv) throw std::runtime_error("cannot write " + (dir / "heights.csv").string());
@@ -156,10 +158,11 @@ int main(int argc, char** argv) try {
   examples::put_number(js, "rms_error_H4_m", compared > 0 ? std::sqrt(se4 / compared) : std::nan(""), no_data);
   js["device_system"] = tps::device_system_name();
   examples::write_json(dir / "summary.json", js);
-  std::cout << "wrote " << rows << " height rows, " << frame << " snapshots, summary.json, config.toml in " << dir.string() << "\n";
+  std::cout << "wrote " << rows << " height rows, " << frame << " snapshots, summary.json, config.toml in "
+            << dir.string() << "\n";
   if (compared > 0)
-    std::printf("RMS height error against the measurements: H2 %.4f m, H4 %.4f m (%d samples)\n", std::sqrt(se2 / compared),
-                std::sqrt(se4 / compared), compared);
+    std::printf("RMS height error against the measurements: H2 %.4f m, H4 %.4f m (%d samples)\n",
+                std::sqrt(se2 / compared), std::sqrt(se4 / compared), compared);
   examples::print_plot_hint(dir, examples::frames_of_this_build, "--field velocity");
   return 0;
 } catch (const std::exception& e) {

@@ -106,7 +106,9 @@ int main(int argc, char** argv) try {
             << " (rerun with --config)\n";
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   tps::io::snapshot_series series(dir, "sand_dump", tps::io::snapshot_series::open_mode::truncate);
-  auto attributes = examples::run_attributes(app, "sand_dump_2d", "two_phase<> (mixture EOS, hindered-settling drag, mixture Shepard filter, dynamic boundaries), float");
+  auto attributes = examples::run_attributes(
+      app, "sand_dump_2d",
+      "two_phase<> (mixture EOS, hindered-settling drag, mixture Shepard filter, dynamic boundaries), float");
   attributes["omega_s"] = std::to_string(omega);
   series.set_run_attributes(attributes);
 #endif
@@ -125,8 +127,8 @@ int main(int argc, char** argv) try {
     if (s.time() + 1e-12 >= next_row) {
       const auto o = s.observe();
       const auto c = measure_cloud(s.host_copy(), g.alpha0);
-      csv << s.time() << ',' << c.front << ',' << c.cx << ',' << c.cz << ',' << c.half_width << ',' << c.alpha_max << ','
-          << o.sediment_volume << ',' << o.water_mass << ',' << o.kinetic_energy << ',' << o.top << '\n';
+      csv << s.time() << ',' << c.front << ',' << c.cx << ',' << c.cz << ',' << c.half_width << ',' << c.alpha_max
+          << ',' << o.sediment_volume << ',' << o.water_mass << ',' << o.kinetic_energy << ',' << o.top << '\n';
       next_row += 0.01;
     }
     if (s.time() + 1e-12 >= next_frame) {

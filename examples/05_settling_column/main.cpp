@@ -41,7 +41,8 @@ int main(int argc, char** argv) try {
   examples::set_conventions(app);
   examples::add_real(app, "--alpha0", g.alpha0, 0.0, 0.59, "peak sediment fraction of the initial bump");
   examples::add_real(app, "--omega-s", omega, 0.0, 1.0, "single-grain settling velocity (m/s); 0: from --grain-size");
-  examples::add_real(app, "--grain-size", grain, 0.0, 5e-3, "grain diameter (m), used when --omega-s is 0 (Cheng 1997)");
+  examples::add_real(app, "--grain-size", grain, 0.0, 5e-3,
+                     "grain diameter (m), used when --omega-s is 0 (Cheng 1997)");
   examples::add_real(app, "--rho-s", g.rho_s, 1001.0, 8000.0, "grain density (kg/m3)");
   examples::add_real(app, "--dx", g.dx, 1e-3, 0.05, "particle spacing (m)");
   examples::add_real(app, "--c0", c0, 1.0, 200.0, "numerical sound speed (m/s)");
@@ -52,8 +53,7 @@ int main(int argc, char** argv) try {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--out", out, "output folder");
   if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
-  if (!std::is_sorted(times.begin(), times.end()))
-    throw std::invalid_argument("--times must be increasing");
+  if (!std::is_sorted(times.begin(), times.end())) throw std::invalid_argument("--times must be increasing");
   if (omega == 0) {
     if (!(grain > 0)) throw std::invalid_argument("give --omega-s > 0 or --grain-size > 0");
     omega = tps::closures::settling_velocity_cheng(grain, g.rho_s);
@@ -121,7 +121,8 @@ int main(int argc, char** argv) try {
   examples::put_number(js, "wall_seconds", progress.wall_seconds(), "no wall time measured");
   js["times"] = times;
   js["l1_form_C"] = nlohmann::ordered_json::array();
-  for (const double e : l1) js["l1_form_C"].push_back(std::isfinite(e) ? nlohmann::ordered_json(e) : nlohmann::ordered_json(nullptr));
+  for (const double e : l1)
+    js["l1_form_C"].push_back(std::isfinite(e) ? nlohmann::ordered_json(e) : nlohmann::ordered_json(nullptr));
   if (!std::all_of(l1.begin(), l1.end(), [](double e) { return std::isfinite(e); }))
     js["null_reasons"]["l1_form_C"] = "null where the initial sediment mass is zero (--alpha0 0)";
   examples::write_json(dir / "summary.json", js);

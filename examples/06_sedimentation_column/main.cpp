@@ -33,7 +33,8 @@ int main(int argc, char** argv) try {
                "sedimentation_column"};
   examples::set_conventions(app);
   examples::add_real(app, "--dx", g.dx, 2e-4, 3e-3, "particle spacing (m)");
-  examples::add_real(app, "--speedup", speedup, 1.0, 1e4, "clock acceleration F (drag and fluid viscosity divided by F)");
+  examples::add_real(app, "--speedup", speedup, 1.0, 1e4,
+                     "clock acceleration F (drag and fluid viscosity divided by F)");
   examples::add_real(app, "--t-end", t_end, 1.0, 3000.0, "end, experimental time (s)");
   examples::add_real(app, "--every", every, 1.0, 600.0, "output interval, experimental time (s)");
   app.add_option("--out", out, "output folder");
@@ -58,13 +59,15 @@ int main(int argc, char** argv) try {
   double sq_s = 0, sq_d = 0;
   int n = 0;
   for (double t = 0; t <= t_end + 1e-9; t += every) {
-    sim.run_until((t + shift) / speedup, [&](const sim_t& s) { progress.update(s.time(), s.step_count(), s.last_dt()); });
+    sim.run_until((t + shift) / speedup,
+                  [&](const sim_t& s) { progress.update(s.time(), s.step_count(), s.last_dt()); });
     const auto m = tps::cases::measure_interfaces(sim.host_copy(), g.dx, g.height);
     csv << t << ',' << m.top_of_suspension << ',' << m.top_of_deposit << ',';
     for (const auto& ob : tps::cases::pham_van_bang_2008())
       if (std::abs(ob.t - t) < 1e-9) {
         csv << ob.top_of_suspension << ',' << ob.top_of_deposit;
-        sq_s += std::pow(m.top_of_suspension - ob.top_of_suspension, 2), sq_d += std::pow(m.top_of_deposit - ob.top_of_deposit, 2), ++n;
+        sq_s += std::pow(m.top_of_suspension - ob.top_of_suspension, 2),
+            sq_d += std::pow(m.top_of_deposit - ob.top_of_deposit, 2), ++n;
       }
     csv << "\n";
   }

@@ -110,7 +110,10 @@ int run(const settings& s, const CLI::App& app, MPI_Comm comm) {
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   // a restart writes a series of its own (a series always starts afresh)
   tps::mpi::distributed_series series(world, dir, s.restart.empty() ? "dam" : "dam_continued");
-  series.set_run_attributes(examples::run_attributes(app, "mpi_dam_break", "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float, " + std::to_string(world.size()) + " ranks"));
+  series.set_run_attributes(examples::run_attributes(
+      app, "mpi_dam_break",
+      "single_phase<> (Wendland C2, artificial viscosity, Fourtakas delta-SPH, predictor-corrector), float, " +
+          std::to_string(world.size()) + " ranks"));
 #endif
   std::ofstream csv;
   if (root) {
@@ -208,10 +211,12 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 1000000));
     app.add_option("--ties-by-id", ties, "1: order cells by id (results independent of the rank count, bit for bit)")
         ->check(CLI::IsMember({0, 1}));
-    app.add_option("--overlap", overlap, "1: compute the interior while the ghosts travel, 0: exchange first (same results)")
+    app.add_option("--overlap", overlap,
+                   "1: compute the interior while the ghosts travel, 0: exchange first (same results)")
         ->check(CLI::IsMember({0, 1}));
     app.add_option("--out", s.out, "output folder");
-    app.add_option("--restart", s.restart, "continue from the checkpoint in this folder (any number of ranks; needs HDF5)");
+    app.add_option("--restart", s.restart,
+                   "continue from the checkpoint in this folder (any number of ranks; needs HDF5)");
     // every rank parses the same command line; only rank 0 prints the help or the error
     if (rank != 0) {
       std::cout.setstate(std::ios::failbit);

@@ -44,7 +44,8 @@ double front_position(const sim_t::host_set& h, double alpha_threshold, double z
   for (int i = 0; i < h.size(); ++i) {
     if (h.component<f::kind>()[i] != 0) continue;
     if (h.component<f::position>(1)[i] > z_max) continue;
-    if (h.component<f::sediment_fraction>()[i] >= alpha_threshold) front = std::max(front, double(h.component<f::position>(0)[i]));
+    if (h.component<f::sediment_fraction>()[i] >= alpha_threshold)
+      front = std::max(front, double(h.component<f::position>(0)[i]));
   }
   return front;
 }
@@ -83,7 +84,8 @@ int main(int argc, char** argv) try {
   if (const auto rc = examples::parse_command_line(app, argc, argv)) return *rc;
 
   tps::scenes::tank_geometry<Real> g;
-  g.tank_length = Real(length), g.tank_height = Real(depth), g.water_length = Real(length), g.water_height = Real(depth);
+  g.tank_length = Real(length), g.tank_height = Real(depth), g.water_length = Real(length),
+  g.water_height = Real(depth);
   g.dx = Real(dx);
   auto scene = tps::scenes::water_column_in_tank<2, Real>(g);
   const double rho_f = 1000;
@@ -107,7 +109,8 @@ int main(int argc, char** argv) try {
 #if defined(TWOPHASE_SPH_HAVE_HDF5)
   tps::io::snapshot_series series(dir, "lock_exchange", tps::io::snapshot_series::open_mode::truncate);
   series.set_run_attributes(examples::run_attributes(
-      app, "lock_exchange", "two_phase<> (mixture EOS, hindered-settling drag, mixture Shepard filter, dynamic boundaries), float"));
+      app, "lock_exchange",
+      "two_phase<> (mixture EOS, hindered-settling drag, mixture Shepard filter, dynamic boundaries), float"));
 #endif
   std::ofstream csv(dir / "front.csv");
   if (!csv) throw std::runtime_error("cannot write " + (dir / "front.csv").string());

@@ -110,7 +110,8 @@ inline std::map<std::string, std::string> run_attributes(const CLI::App& app, co
 
 /// Sets `j[key]` to `value` if finite, else to null with the reason in `j["null_reasons"][key]`
 /// (JSON has no inf or NaN).
-inline void put_number(nlohmann::ordered_json& j, const std::string& key, double value, const std::string& why_not_finite) {
+inline void put_number(nlohmann::ordered_json& j, const std::string& key, double value,
+                       const std::string& why_not_finite) {
   if (std::isfinite(value)) {
     j[key] = value;
   } else {
@@ -136,8 +137,7 @@ inline void print_plot_hint(const std::filesystem::path& dir, frames state, cons
                               (arguments.empty() ? "" : " " + arguments);
   if (state == frames::need_hdf5)
     std::cout << "pictures: the frames need the HDF5 snapshots (a build with HDF5); the curves: " << command << "\n";
-  else
-    std::cout << "pictures: " << command << "\n";
+  else std::cout << "pictures: " << command << "\n";
 }
 
 #if defined(TWOPHASE_SPH_HAVE_HDF5)

@@ -14,11 +14,11 @@ namespace user {
 template <class Real>
 struct power_law_contact_pressure {
   struct params {
-    Real stiffness = Real(2e4);    ///< K (Pa)
-    Real alpha_c = Real(0.5);      ///< onset of contact
-    Real eta = Real(0.5);          ///< friction coefficient (sin 30°)
+    Real stiffness = Real(2e4);      ///< K (Pa)
+    Real alpha_c = Real(0.5);        ///< onset of contact
+    Real eta = Real(0.5);            ///< friction coefficient (sin 30°)
     Real strain_floor = Real(1e-4);  ///< S_min (1/s)
-    Real nu_max = Real(0.1);       ///< ν_s cap (m²/s)
+    Real nu_max = Real(0.1);         ///< ν_s cap (m²/s)
   };
   static constexpr const char* name = "power_law_contact";
   static constexpr bool enabled = true;             // runs the stress pass, stores p_s and ν_s
@@ -27,7 +27,8 @@ struct power_law_contact_pressure {
   params prm;
   Real rho_s;  ///< grain density (kg/m³), from the context
 
-  power_law_contact_pressure(const params& p, const twophase_sph::two_phase_context<Real>& c) : prm(p), rho_s(c.rho_s) {}
+  power_law_contact_pressure(const params& p, const twophase_sph::two_phase_context<Real>& c)
+      : prm(p), rho_s(c.rho_s) {}
 
   TWOPHASE_SPH_FORCEINLINE Real pressure(Real alpha_s, Real /*strain_rate*/) const {
     const Real e = alpha_s - prm.alpha_c;

@@ -31,8 +31,8 @@ struct rowe_richardson_zaki_drag {
   static constexpr const char* name = "rowe_richardson_zaki";
 
   params prm;
-  Real n;            ///< Rowe's exponent at the grain Reynolds number
-  Real gamma_0;      ///< (ρ_s − ρ_f) g / ω_s (kg/(m³ s))
+  Real n;        ///< Rowe's exponent at the grain Reynolds number
+  Real gamma_0;  ///< (ρ_s − ρ_f) g / ω_s (kg/(m³ s))
 
   rowe_richardson_zaki_drag(const params& p, const twophase_sph::two_phase_context<Real>& c)
       : prm(p), n(rowe_exponent(p)), gamma_0((c.rho_s - c.rho_f0) * c.gravity / p.omega_s) {}

@@ -45,7 +45,8 @@ int main() {
   g.dx = 0.01, g.height = 0.5, g.width_cells = 8, g.rho_f0 = kRhoF, g.rho_s = kRhoS, g.gravity = kG;
   auto scene = tps::scenes::settling_column_2d<double>(g);
   // a uniform suspension, with the mixture's hydrostatic pressure
-  tps::scenes::set_sediment<2, double>(scene, [](const tps::vec<2, double>&) { return kAlpha0; }, kRhoF, kRhoS);
+  tps::scenes::set_sediment<2, double>(
+      scene, [](const tps::vec<2, double>&) { return kAlpha0; }, kRhoF, kRhoS);
 
   sim_t::parameters p;
   p.rho_s = kRhoS;
@@ -80,9 +81,10 @@ int main() {
   std::printf("user closures (%s, %s): n = %.4f, t = %.3f s, %d interior particles, alpha_s %.5f\n",
               decltype(drag)::name, physics::sediment_pressure<double>::name, drag.hindrance_exponent(), sim.time(),
               count, alpha);
-  std::printf("  slip u_s - u_f: measured %.6e m/s, user law %.6e m/s (relative error %.2e, tolerance %.2e); "
-              "library default law %.6e m/s (gap %.2e)\n",
-              slip, expected, error, slip_tol, library, gap);
+  std::printf(
+      "  slip u_s - u_f: measured %.6e m/s, user law %.6e m/s (relative error %.2e, tolerance %.2e); "
+      "library default law %.6e m/s (gap %.2e)\n",
+      slip, expected, error, slip_tol, library, gap);
   if (!(count > 0 && error <= slip_tol && gap > kDiscrimination * slip_tol)) return 1;
   std::printf("consumer: ok\n");
   return 0;

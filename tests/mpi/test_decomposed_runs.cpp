@@ -23,8 +23,8 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -37,7 +37,7 @@ namespace f = twophase_sph::fields;
 
 namespace {
 constexpr double kRoundOffTol = 1e-9, kConservationTol = 1e-12;
-constexpr int kSteps = 150;       // steps of the round-off comparison and the settling column
+constexpr int kSteps = 150;          // steps of the round-off comparison and the settling column
 constexpr int kDamBreakSteps = 600;  // about 0.08 s: the front has run past several slab borders
 
 using water = tps::single_phase<tps::density_filter<tps::filters::shepard>>;

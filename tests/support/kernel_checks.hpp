@@ -107,7 +107,8 @@ void poisson_prediction(const K& k, double dx, int M, double& pu, double moment[
     for (int d = 0; d < Dim; ++d) kv[d] = 2 * kPi * m[d] / dx, m2 += m[d] * m[d];
     const double kn = 2 * kPi * std::sqrt(double(m2)) / dx;
     auto it = cache.find(m2);
-    if (it == cache.end()) it = cache.emplace(m2, std::make_pair(fourier<Dim>(k, kn, false), fourier<Dim>(k, kn, true))).first;
+    if (it == cache.end())
+      it = cache.emplace(m2, std::make_pair(fourier<Dim>(k, kn, false), fourier<Dim>(k, kn, true))).first;
     const double W = it->second.first, dW = it->second.second;
     pu += W;
     for (int i = 0; i < Dim; ++i)
@@ -132,7 +133,8 @@ void check_kernel(const std::function<double(double)>& ref_shape, double ref_sig
     for (double q : breaks) b.push_back(q * h);
     b.push_back(R);
     for (std::size_t p = 0; p + 1 < b.size(); ++p)
-      total += integrate([&](double r) { return k.w(r) * (Dim == 2 ? 2 * kPi * r : 4 * kPi * r * r); }, b[p], b[p + 1], 4);
+      total += integrate([&](double r) { return k.w(r) * (Dim == 2 ? 2 * kPi * r : 4 * kPi * r * r); }, b[p], b[p + 1],
+                         4);
     CHECK_THAT(total, WithinAbs(1.0, kIntegralTol));
   }
 
@@ -149,7 +151,8 @@ void check_kernel(const std::function<double(double)>& ref_shape, double ref_sig
       for (double qb : breaks) near_break = near_break || std::abs(q - qb) < 3e-3;
       if (q > 3e-3 && q < K::support_factor && !near_break) {
         const double e = 1e-3;
-        const double d5 = (-ref_shape(q + 2 * e) + 8 * ref_shape(q + e) - 8 * ref_shape(q - e) + ref_shape(q - 2 * e)) / (12 * e);
+        const double d5 = (-ref_shape(q + 2 * e) + 8 * ref_shape(q + e) - 8 * ref_shape(q - e) + ref_shape(q - 2 * e)) /
+                          (12 * e);
         const double dref = ref_sigma * inv * d5 / h;
         CHECK_THAT(k.dw_dr(r), WithinAbs(dref, 1e-9 * ref_sigma * inv * ref_shape(0.0) / h));
       }

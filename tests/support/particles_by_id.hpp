@@ -21,7 +21,8 @@ std::vector<double> field_by_id(const Set& s, Tag, int component = 0) {
   twophase_sph::particle_set<Set::dim, typename Set::real_type, typename Set::fields, twophase_sph::memory::host> h(s);
   std::vector<double> out(std::size_t(h.size()));
   for (int i = 0; i < h.size(); ++i)
-    out[std::size_t(h.template component<twophase_sph::fields::id>()[i])] = double(h.template component<Tag>(component)[i]);
+    out[std::size_t(h.template component<twophase_sph::fields::id>()[i])] = double(
+        h.template component<Tag>(component)[i]);
   return out;
 }
 

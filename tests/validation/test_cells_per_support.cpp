@@ -53,7 +53,8 @@ void compare_runs(const Scene& scene, typename Sim::parameters p, int steps, Als
   for (int d = 0; d < Dim; ++d) {
     const auto x1 = field_by_id(one.particles(), f::position{}, d), x2 = field_by_id(two.particles(), f::position{}, d);
     const auto u1 = field_by_id(one.particles(), f::velocity{}, d), u2 = field_by_id(two.particles(), f::velocity{}, d);
-    INFO("axis " << d << ": position difference " << largest_difference(x1, x2) << " m, velocity " << largest_difference(u1, u2) << " m/s");
+    INFO("axis " << d << ": position difference " << largest_difference(x1, x2) << " m, velocity "
+                 << largest_difference(u1, u2) << " m/s");
     CHECK(largest_difference(x1, x2) <= kCellTol);
     CHECK(largest_difference(u1, u2) <= kCellTol / one.last_dt());
     for (double u : u1) moved = std::max(moved, std::abs(u));
@@ -73,7 +74,8 @@ TEST_CASE("two cells per support radius give the particles of one: 2D dam break"
   compare_runs<2, sim_t>(scene, p, 100);
 }
 
-TEST_CASE("two cells per support radius give the particles of one: SPHERIC test 2 in 3D", "[validation][cells_per_support]") {
+TEST_CASE("two cells per support radius give the particles of one: SPHERIC test 2 in 3D",
+          "[validation][cells_per_support]") {
   using sim_t = tps::simulation<3, double, tps::single_phase<>>;
   const auto scene = tps::scenes::spheric_test2<double>(0.06);
   sim_t::parameters p;
@@ -81,7 +83,8 @@ TEST_CASE("two cells per support radius give the particles of one: SPHERIC test 
   compare_runs<3, sim_t>(scene, p, 40);
 }
 
-TEST_CASE("two cells per support radius give the particles of one: two-phase sand dump", "[validation][cells_per_support][two_phase]") {
+TEST_CASE("two cells per support radius give the particles of one: two-phase sand dump",
+          "[validation][cells_per_support][two_phase]") {
   using physics = tps::two_phase<tps::sediment_pressure<c::contact_pressure>, tps::turbulence<c::damped_smagorinsky>>;
   using sim_t = tps::simulation<2, double, physics>;
   tps::scenes::sand_dump_geometry g;
@@ -94,11 +97,11 @@ TEST_CASE("two cells per support radius give the particles of one: two-phase san
   p.drag.omega_s = 0.03;
   p.viscosity.alpha = 0.05;
   compare_runs<2, sim_t>(scene, p, 100, [](const sim_t& one, const sim_t& two) {
-    CHECK(largest_difference(field_by_id(one.particles(), f::sediment_fraction{}, 0), field_by_id(two.particles(), f::sediment_fraction{}, 0)) <=
-          1e-9);
+    CHECK(largest_difference(field_by_id(one.particles(), f::sediment_fraction{}, 0),
+                             field_by_id(two.particles(), f::sediment_fraction{}, 0)) <= 1e-9);
     for (int d = 0; d < 2; ++d)
-      CHECK(largest_difference(field_by_id(one.particles(), f::sediment_velocity{}, d), field_by_id(two.particles(), f::sediment_velocity{}, d)) <=
-            1e-9 * 0.01 / one.last_dt());
+      CHECK(largest_difference(field_by_id(one.particles(), f::sediment_velocity{}, d),
+                               field_by_id(two.particles(), f::sediment_velocity{}, d)) <= 1e-9 * 0.01 / one.last_dt());
   });
 }
 

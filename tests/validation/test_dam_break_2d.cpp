@@ -96,7 +96,8 @@ TEST_CASE("2D dam break with the symplectic integrator, SPS and Molteni δ-SPH",
   const double speed_exp = tps_test::fit_line(T_exp, Z_exp, 1.1, 2.9).first;
   namespace c = tps::closures;
   const auto symplectic = run<tps::single_phase<tps::integrator<tps::integrators::symplectic>>>(20);
-  const auto sps = run<tps::single_phase<tps::turbulence<c::smagorinsky_sps>, tps::density_diffusion<c::delta_sph_molteni>>>(20);
+  const auto sps =
+      run<tps::single_phase<tps::turbulence<c::smagorinsky_sps>, tps::density_diffusion<c::delta_sph_molteni>>>(20);
   for (const auto* s : {&symplectic, &sps}) {
     const double speed = tps_test::fit_line(s->T, s->Z, 1.1, 2.9).first;
     INFO("front speed " << speed << ", experiment " << speed_exp);

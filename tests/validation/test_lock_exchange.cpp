@@ -96,10 +96,11 @@ lock_result lock_exchange(double dx, bool hydrostatic_reference) {
   for (std::size_t i = 0; i < t.size(); ++i) st += t[i], sx += x[i], stt += t[i] * t[i], stx += t[i] * x[i];
   r.speed = (n * stx - st * sx) / (n * stt - st * st);
   r.froude = r.speed / u_ref;
-  std::printf("lock exchange dx=%.3f reference=%d: front %.3f -> %.3f m over t %.2f -> %.2f s, U = %.4f m/s, "
-              "Fr = %.3f, max speed %.3f m/s (sqrt(g'H) %.3f), volume drift %.1e\n",
-              dx, int(hydrostatic_reference), x.front(), x.back(), t.front(), t.back(), r.speed, r.froude, r.max_speed,
-              u_ref, r.volume_drift);
+  std::printf(
+      "lock exchange dx=%.3f reference=%d: front %.3f -> %.3f m over t %.2f -> %.2f s, U = %.4f m/s, "
+      "Fr = %.3f, max speed %.3f m/s (sqrt(g'H) %.3f), volume drift %.1e\n",
+      dx, int(hydrostatic_reference), x.front(), x.back(), t.front(), t.back(), r.speed, r.froude, r.max_speed, u_ref,
+      r.volume_drift);
   CHECK(r.volume_drift <= kVolumeTol);
   CHECK(r.max_speed < u_ref);
   return r;
@@ -112,7 +113,8 @@ TEST_CASE("dilute lock exchange slumps at Fr of a Boussinesq current, H/dx = 10"
   CHECK(r.froude <= kFrMax);
 }
 
-TEST_CASE("dilute lock exchange slumps at Fr of a Boussinesq current, H/dx = 20", "[validation][two_phase][lock][full]") {
+TEST_CASE("dilute lock exchange slumps at Fr of a Boussinesq current, H/dx = 20",
+          "[validation][two_phase][lock][full]") {
   const auto r = lock_exchange(kH / 20, true);
   CHECK(r.froude >= kFrMin);
   CHECK(r.froude <= kFrMax);

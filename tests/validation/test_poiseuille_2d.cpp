@@ -62,7 +62,8 @@ TEST_CASE("2D Poiseuille flow from rest against the series solution", "[validati
       CHECK(std::abs(h.component<f::velocity>(1)[i]) <= kProfileTol * u_max);  // no cross-flow
       ++n;
     }
-    INFO("t = " << sim.time() << " s: worst |u - u_exact| = " << worst / u_max << " of u_max over " << n << " particles");
+    INFO("t = " << sim.time() << " s: worst |u - u_exact| = " << worst / u_max << " of u_max over " << n
+                << " particles");
     CHECK(worst <= kProfileTol * u_max);
   }
 }

@@ -59,7 +59,8 @@ void poiseuille_with_sediment(const std::vector<double>& checks) {
   const double v0 = sim.observe().sediment_volume;
   double drift = 0;
   for (double t_check : checks) {
-    sim.run_until(t_check, [&](const sim_t& s) { drift = std::max(drift, std::abs(s.observe().sediment_volume / v0 - 1)); });
+    sim.run_until(t_check,
+                  [&](const sim_t& s) { drift = std::max(drift, std::abs(s.observe().sediment_volume / v0 - 1)); });
     const auto h = sim.host_copy();
     double worst = 0, worst_nu_f = 0, worst_s = 0, worst_alpha = 0;
     for (int i = 0; i < h.size(); ++i) {
@@ -71,9 +72,10 @@ void poiseuille_with_sediment(const std::vector<double>& checks) {
       worst_nu_f = std::max(worst_nu_f, std::abs(u - poiseuille_velocity(z, sim.time(), L, nu, F)));
       worst_alpha = std::max(worst_alpha, std::abs(h.component<f::sediment_fraction>()[i] - alpha));
     }
-    std::printf("sediment Poiseuille t=%.3f s: worst |u_f - u_e| %.4f, |u_s - u_e| %.4f, |u_f - u(nu_f)| %.4f of u_max; "
-                "max |alpha - 0.2| %.1e; tolerance %.4f\n",
-                sim.time(), worst / u_max, worst_s / u_max, worst_nu_f / u_max, worst_alpha, kProfileTol);
+    std::printf(
+        "sediment Poiseuille t=%.3f s: worst |u_f - u_e| %.4f, |u_s - u_e| %.4f, |u_f - u(nu_f)| %.4f of u_max; "
+        "max |alpha - 0.2| %.1e; tolerance %.4f\n",
+        sim.time(), worst / u_max, worst_s / u_max, worst_nu_f / u_max, worst_alpha, kProfileTol);
     CHECK(worst <= kProfileTol * u_max);
     CHECK(worst_s <= kProfileTol * u_max);
     CHECK(worst_alpha <= kAlphaTol);
@@ -88,7 +90,8 @@ TEST_CASE("Poiseuille flow with neutrally buoyant sediment against the series so
   poiseuille_with_sediment({0.05, 0.2});
 }
 
-TEST_CASE("Poiseuille flow with neutrally buoyant sediment, to steady state", "[validation][two_phase][poiseuille][full]") {
+TEST_CASE("Poiseuille flow with neutrally buoyant sediment, to steady state",
+          "[validation][two_phase][poiseuille][full]") {
   poiseuille_with_sediment({0.05, 0.2, 1.0});
 }
 

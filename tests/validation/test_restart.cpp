@@ -73,10 +73,12 @@ TEST_CASE("device system and host system give the same particles", "[validation]
   const double kBackendTol = 1e-9 * scene.dx;
   double worst_x = 0, worst_u = 0;
   for (int d = 0; d < 2; ++d) {
-    worst_x = std::max(worst_x, tps_test::largest_difference(tps_test::field_by_id(dev.particles(), f::position{}, d),
-                                                             tps_test::field_by_id(host.particles(), f::position{}, d)));
-    worst_u = std::max(worst_u, tps_test::largest_difference(tps_test::field_by_id(dev.particles(), f::velocity{}, d),
-                                                             tps_test::field_by_id(host.particles(), f::velocity{}, d)));
+    worst_x = std::max(worst_x,
+                       tps_test::largest_difference(tps_test::field_by_id(dev.particles(), f::position{}, d),
+                                                    tps_test::field_by_id(host.particles(), f::position{}, d)));
+    worst_u = std::max(worst_u,
+                       tps_test::largest_difference(tps_test::field_by_id(dev.particles(), f::velocity{}, d),
+                                                    tps_test::field_by_id(host.particles(), f::velocity{}, d)));
   }
   INFO("largest position difference " << worst_x << " m, velocity difference " << worst_u << " m/s");
   CHECK(worst_x <= kBackendTol);

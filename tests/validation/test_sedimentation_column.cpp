@@ -46,8 +46,9 @@ void sedimentation(double dx) {
     });
     const auto m = tps::cases::measure_interfaces(sim.host_copy(), dx, g.height);
     const double es = m.top_of_suspension - ob.top_of_suspension, ed = m.top_of_deposit - ob.top_of_deposit;
-    std::printf("sedimentation dx=%.4f t=%5.0f s: suspension top %.4f (data %.4f, %+.1f mm), deposit top %.4f (data %.4f, %+.1f mm)\n",
-                dx, ob.t, m.top_of_suspension, ob.top_of_suspension, 1e3 * es, m.top_of_deposit, ob.top_of_deposit, 1e3 * ed);
+    std::printf(
+        "sedimentation dx=%.4f t=%5.0f s: suspension top %.4f (data %.4f, %+.1f mm), deposit top %.4f (data %.4f, %+.1f mm)\n",
+        dx, ob.t, m.top_of_suspension, ob.top_of_suspension, 1e3 * es, m.top_of_deposit, ob.top_of_deposit, 1e3 * ed);
     sq_s += es * es, sq_d += ed * ed, ++n;
     if (ob.t <= 720) {
       CHECK(std::abs(es) <= tol);
@@ -57,8 +58,9 @@ void sedimentation(double dx) {
       CHECK(std::abs(ed) <= tol);
     }
   }
-  std::printf("sedimentation dx=%.4f: RMS error suspension top %.2f mm, deposit top %.2f mm over %d times; alpha max %.4f\n", dx,
-              1e3 * std::sqrt(sq_s / n), 1e3 * std::sqrt(sq_d / n), n, alpha_max);
+  std::printf(
+      "sedimentation dx=%.4f: RMS error suspension top %.2f mm, deposit top %.2f mm over %d times; alpha max %.4f\n",
+      dx, 1e3 * std::sqrt(sq_s / n), 1e3 * std::sqrt(sq_d / n), n, alpha_max);
   CHECK(alpha_max < p.sediment_pressure.alpha_max);
   CHECK(drift <= 1e-12);
 }
@@ -68,7 +70,8 @@ TEST_CASE("dense sedimentation (Pham Van Bang et al. 2008), dx = 2 mm", "[valida
   sedimentation(2e-3);
 }
 
-TEST_CASE("dense sedimentation (Pham Van Bang et al. 2008), dx = 1 mm", "[validation][two_phase][sedimentation][full]") {
+TEST_CASE("dense sedimentation (Pham Van Bang et al. 2008), dx = 1 mm",
+          "[validation][two_phase][sedimentation][full]") {
   sedimentation(1e-3);
 }
 

@@ -34,7 +34,8 @@ namespace tps = twophase_sph;
 namespace f = twophase_sph::fields;
 
 namespace {
-constexpr double kAlphaMax = 0.58, kAlphaRoundoff = 1e-12, kBedTol = 0.5, kNoiseGrowth = 2.0, kEnergyTol = 1e-4, kVolumeTol = 1e-12;
+constexpr double kAlphaMax = 0.58, kAlphaRoundoff = 1e-12, kBedTol = 0.5, kNoiseGrowth = 2.0, kEnergyTol = 1e-4,
+                 kVolumeTol = 1e-12;
 }
 
 namespace {
@@ -100,7 +101,7 @@ void settled_bed(double periods) {
     if (s.time() > t_end - 1) ke += o.kinetic_energy, ++n_ke;
     if (s.time() < next) return;
     next += 0.05;
-    const bool early = s.time() < 1.2, late = s.time() > t_end - 1;
+    const bool early = s.time()<1.2, late = s.time()> t_end - 1;
     if (!early && !late) return;
     const auto h = s.host_copy();
     const int bins = 20;
@@ -121,10 +122,11 @@ void settled_bed(double periods) {
   });
   const auto b1 = bed_state(sim.host_copy());
   const double rms_early = std::sqrt(noise_early / n_early), rms_late = std::sqrt(noise_late / n_late);
-  std::printf("settled bed: surface %.4f -> %.4f m, centroid %.5f -> %.5f m, alpha in [%.2e, %.4f], pressure noise rms "
-              "%.1f -> %.1f Pa, KE/(MgH) %.2e, volume drift %.1e\n",
-              b0.first, b1.first, b0.second, b1.second, alpha_min, alpha_max, rms_early, rms_late,
-              ke / n_ke / (mass * g * H), drift);
+  std::printf(
+      "settled bed: surface %.4f -> %.4f m, centroid %.5f -> %.5f m, alpha in [%.2e, %.4f], pressure noise rms "
+      "%.1f -> %.1f Pa, KE/(MgH) %.2e, volume drift %.1e\n",
+      b0.first, b1.first, b0.second, b1.second, alpha_min, alpha_max, rms_early, rms_late, ke / n_ke / (mass * g * H),
+      drift);
   CHECK(alpha_min >= -kAlphaRoundoff);
   CHECK(alpha_max < kAlphaMax);
   CHECK(std::abs(b1.first - b0.first) <= kBedTol * dx);

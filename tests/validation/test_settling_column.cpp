@@ -154,7 +154,8 @@ TEST_CASE("settling column: convergence over three resolutions", "[validation][t
   for (std::size_t k = 0; k < taus.size(); ++k)
     for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
       const double order = std::log(runs[i].l1_c[k] / runs[i + 1].l1_c[k]) / std::log(runs[i].dx / runs[i + 1].dx);
-      std::printf("settling tau=%.2f dx %.4f -> %.4f: observed order %.2f\n", taus[k], runs[i].dx, runs[i + 1].dx, order);
+      std::printf("settling tau=%.2f dx %.4f -> %.4f: observed order %.2f\n", taus[k], runs[i].dx, runs[i + 1].dx,
+                  order);
       CHECK(order >= kMinOrder);
     }
 }

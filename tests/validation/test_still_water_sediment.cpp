@@ -51,7 +51,8 @@ void still_water(double alpha_bottom, double alpha_top) {
   sim_t sim(scene, p);
   const auto h0 = sim.host_copy();
   std::map<std::uint32_t, double> alpha0;
-  for (int i = 0; i < h0.size(); ++i) alpha0[h0.template component<f::id>()[i]] = h0.template component<f::sediment_fraction>()[i];
+  for (int i = 0; i < h0.size(); ++i)
+    alpha0[h0.template component<f::id>()[i]] = h0.template component<f::sediment_fraction>()[i];
   const double v0 = sim.observe().sediment_volume, top0 = sim.observe().top;
   const double t_end = 10 * std::sqrt(H / g);
   const int bins = 4;
@@ -79,14 +80,15 @@ void still_water(double alpha_bottom, double alpha_top) {
       z_sum[b] += z;
       ++count[b];
       alpha_dev = std::max(alpha_dev, std::abs(h.template component<f::sediment_fraction>()[i] -
-                                              alpha0[h.template component<f::id>()[i]]));
+                                               alpha0[h.template component<f::id>()[i]]));
     }
   });
   const double top = top_sum / samples, surface = top + dx / 2;
-  std::printf("still water alpha %.2f..%.2f filter %d: max|dalpha| %.2e, late max speed %.4f m/s (%.2f %% of sqrt(gH)), "
-              "top %.5f (initial %.5f), volume drift %.1e, KE/(MgH) %.2e\n",
-              alpha_bottom, alpha_top, int(Physics::density_filter::enabled), alpha_dev, late_speed,
-              100 * late_speed / std::sqrt(g * H), top, top0, drift, ke_sum / samples / (mass * g * H));
+  std::printf(
+      "still water alpha %.2f..%.2f filter %d: max|dalpha| %.2e, late max speed %.4f m/s (%.2f %% of sqrt(gH)), "
+      "top %.5f (initial %.5f), volume drift %.1e, KE/(MgH) %.2e\n",
+      alpha_bottom, alpha_top, int(Physics::density_filter::enabled), alpha_dev, late_speed,
+      100 * late_speed / std::sqrt(g * H), top, top0, drift, ke_sum / samples / (mass * g * H));
   for (int b = 0; b < bins; ++b) {
     const double z = z_sum[b] / count[b], pm = p_sum[b] / count[b], pe = rho0 * g * (surface - z);
     std::printf("   bin %d z=%.4f p=%.1f expected %.1f\n", b, z, pm, pe);

@@ -47,13 +47,15 @@ TEST_CASE("two-phase: device system and host system give the same particles", "[
   CHECK_THAT(dev.time(), tps_test::WithinRel(host.time(), 1e-12));
   const double kBackendTol = 1e-9 * scene.dx;
   for (int d = 0; d < 2; ++d) {
-    CHECK(largest_difference(field_by_id(dev.particles(), f::position{}, d), field_by_id(host.particles(), f::position{}, d)) <= kBackendTol);
-    CHECK(largest_difference(field_by_id(dev.particles(), f::velocity{}, d), field_by_id(host.particles(), f::velocity{}, d)) <=
-          kBackendTol / host.last_dt());
-    CHECK(largest_difference(field_by_id(dev.particles(), f::sediment_velocity{}, d), field_by_id(host.particles(), f::sediment_velocity{}, d)) <=
-          kBackendTol / host.last_dt());
+    CHECK(largest_difference(field_by_id(dev.particles(), f::position{}, d),
+                             field_by_id(host.particles(), f::position{}, d)) <= kBackendTol);
+    CHECK(largest_difference(field_by_id(dev.particles(), f::velocity{}, d),
+                             field_by_id(host.particles(), f::velocity{}, d)) <= kBackendTol / host.last_dt());
+    CHECK(largest_difference(field_by_id(dev.particles(), f::sediment_velocity{}, d),
+                             field_by_id(host.particles(), f::sediment_velocity{}, d)) <= kBackendTol / host.last_dt());
   }
-  CHECK(largest_difference(field_by_id(dev.particles(), f::sediment_fraction{}, 0), field_by_id(host.particles(), f::sediment_fraction{}, 0)) <= 1e-9);
+  CHECK(largest_difference(field_by_id(dev.particles(), f::sediment_fraction{}, 0),
+                           field_by_id(host.particles(), f::sediment_fraction{}, 0)) <= 1e-9);
   const auto od = dev.observe(), oh = host.observe();
   CHECK_THAT(od.sediment_volume, tps_test::WithinRel(oh.sediment_volume, 1e-13));
   CHECK(od.alpha_max < 0.58);  // the contact pressure keeps the block below maximum packing

@@ -51,8 +51,8 @@ struct no_turbulence {
 template <int Dim, class Real>
 struct smagorinsky_sps {
   struct params {
-    Real c_s = Real(0.12);     ///< Smagorinsky constant (Dalrymple & Rogers 2006)
-    Real c_i = Real(0.0066);   ///< isotropic (Yoshizawa) constant (Dalrymple & Rogers 2006)
+    Real c_s = Real(0.12);    ///< Smagorinsky constant (Dalrymple & Rogers 2006)
+    Real c_i = Real(0.0066);  ///< isotropic (Yoshizawa) constant (Dalrymple & Rogers 2006)
   };
   static constexpr const char* name = "smagorinsky_sps";
   static constexpr bool enabled = true;

@@ -34,7 +34,8 @@ struct artificial_monaghan {
     const Real ur = dot<Dim, Real>(s.u_ab, s.r_ab);
     if (ur >= Real(0)) return vec<Dim, Real>::Zero();
     // μ_ab / ρ̄ with one division: h u·r / ((r² + 0.01 h²) (ρ_a + ρ_b)/2)
-    const Real pi_ab = -prm.alpha * s.c_ab * s.h * ur / ((s.r2 + Real(0.01) * s.h * s.h) * (Real(0.5) * (s.rho_a + s.rho_b)));
+    const Real pi_ab = -prm.alpha * s.c_ab * s.h * ur /
+                       ((s.r2 + Real(0.01) * s.h * s.h) * (Real(0.5) * (s.rho_a + s.rho_b)));
     return s.grad_w * (-s.m_b * pi_ab);
   }
 };
@@ -49,7 +50,7 @@ struct artificial_monaghan {
 template <int Dim, class Real>
 struct laminar_morris {
   struct params {
-    Real nu = Real(1e-6);    ///< kinematic viscosity (m²/s), water at 20 °C
+    Real nu = Real(1e-6);       ///< kinematic viscosity (m²/s), water at 20 °C
     Real beta_max = Real(1.5);  ///< Morris et al. (1997)
   };
   static constexpr const char* name = "laminar_morris";

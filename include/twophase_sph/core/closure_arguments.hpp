@@ -36,7 +36,7 @@ struct pair_state {
   vec<Dim, Real> grad_w;  ///< ∇_a W_ab
   Real r2;                ///< |r_ab|²
   Real rho_a, rho_b, m_b;
-  Real c_ab;              ///< mean sound speed
+  Real c_ab;  ///< mean sound speed
   Real h;
 };
 
@@ -46,7 +46,7 @@ struct diffusion_pair {
   vec<Dim, Real> r_ab;
   Real grad_factor;  ///< (1/r) dW/dr (negative inside the support)
   Real rho_a, rho_b;
-  Real vol_b;        ///< V_b = m_b/ρ_b
+  Real vol_b;  ///< V_b = m_b/ρ_b
 };
 
 /// What a sediment-flux closure sees of the pair (a, b) (slip w = u_s − u_f).

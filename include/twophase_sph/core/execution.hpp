@@ -110,8 +110,7 @@ inline std::string device_name() {
 #if THRUST_DEVICE_SYSTEM == THRUST_DEVICE_SYSTEM_CUDA
   int dev = 0;
   cudaDeviceProp prop{};
-  if (cudaGetDevice(&dev) == cudaSuccess && cudaGetDeviceProperties(&prop, dev) == cudaSuccess)
-    return prop.name;
+  if (cudaGetDevice(&dev) == cudaSuccess && cudaGetDeviceProperties(&prop, dev) == cudaSuccess) return prop.name;
   return "unknown CUDA device";
 #else
   std::ifstream cpuinfo("/proc/cpuinfo");

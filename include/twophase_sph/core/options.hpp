@@ -45,8 +45,7 @@ struct find_option {
 };
 template <class Key, class Default, class First, class... Rest>
 struct find_option<Key, Default, First, Rest...> {
-  using type = std::conditional_t<std::is_same_v<typename First::option_key, Key>,
-                                  typename First::option_value,
+  using type = std::conditional_t<std::is_same_v<typename First::option_key, Key>, typename First::option_value,
                                   typename find_option<Key, Default, Rest...>::type>;
 };
 }  // namespace detail

@@ -53,7 +53,9 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
 
   /// Copies every field from a set of the same fields in another memory space.
   template <class OtherSpace>
-  explicit particle_set(const particle_set<Dim, Real, fields, OtherSpace>& other) { assign(other); }
+  explicit particle_set(const particle_set<Dim, Real, fields, OtherSpace>& other) {
+    assign(other);
+  }
 
   int size() const { return size_; }
 
@@ -144,7 +146,7 @@ class particle_set<Dim, Real, field_list<Tags...>, Space> {
 
   /// Bytes per particle of the fields alone (what the physics stores).
   static constexpr std::size_t field_bytes_per_particle() {
-    return ((sizeof(component_t<Tags, Dim, Real>) * extent_v<Tags, Dim>) + ... + std::size_t{0});
+    return ((sizeof(component_t<Tags, Dim, Real>) * extent_v<Tags, Dim>)+... + std::size_t{0});
   }
 
  private:

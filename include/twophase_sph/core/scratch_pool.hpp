@@ -80,9 +80,7 @@ class scratch_pool {
     constexpr std::size_t granule = 512;
     return (n + granule - 1) / granule * granule;
   }
-  static char* fresh(std::size_t n) {
-    return thrust::raw_pointer_cast(thrust::malloc<char>(Space::policy(), n));
-  }
+  static char* fresh(std::size_t n) { return thrust::raw_pointer_cast(thrust::malloc<char>(Space::policy(), n)); }
   void release() noexcept {
     for (auto& [size, p] : free_) {
       bytes_ -= size;

@@ -142,8 +142,8 @@ Result reduce_particles(const Policy& policy, int n, const PerParticle& per_part
 template <class Policy, class Set, int Dim, class Real>
 void check_health(const Policy& policy, const Set& particles, const neighbours::domain<Dim, Real>& box, long step,
                   Real time, Real rho_min, Real rho_max, Real speed_max, const std::uint8_t* skip = nullptr) {
-  const detail::health_flags<typename Set::const_view_type, Real> flags{particles.view(), box, rho_min, rho_max,
-                                                                        speed_max, skip};
+  const detail::health_flags<typename Set::const_view_type, Real> flags{particles.view(), box,       rho_min,
+                                                                        rho_max,          speed_max, skip};
   detail::stop_on_unhealthy(policy, particles, flags, step, time, [&](std::ostream& os, int i, int f) {
     os << " has position " << detail::vector_string<fields::position>(particles, i) << ", velocity "
        << detail::vector_string<fields::velocity>(particles, i) << ", density "
@@ -172,7 +172,8 @@ void check_two_phase_health(const Policy& policy, const Set& particles, const ne
        << ", sediment fraction " << alpha << "; problem:";
     if (f & 1) os << " non-finite position;";
     if (f & 2) os << " water velocity non-finite or above " << speed_max << " m/s;";
-    if (f & 4) os << " water density " << q / (Real(1) - alpha) << " out of range (" << rho_min << ", " << rho_max << ");";
+    if (f & 4)
+      os << " water density " << q / (Real(1) - alpha) << " out of range (" << rho_min << ", " << rho_max << ");";
     if (f & 8) os << " left the domain;";
     if (f & 16)
       os << " sediment velocity or volume non-finite, sediment speed above " << speed_max
@@ -200,7 +201,7 @@ struct two_phase_observables {
   double max_speed = 0;        ///< largest |u_f|
   double max_sediment_speed = 0;
   double alpha_min = 1e30, alpha_max = -1e30;
-  double top = -1e30;          ///< largest height of a fluid particle
+  double top = -1e30;  ///< largest height of a fluid particle
   long count = 0;
 };
 

@@ -175,8 +175,7 @@ class simulation {
   void evaluate_rates() {
     evaluate_on_every_rank<has_stress_pass>(
         link_, cells_, particles_, box_, kernel_.support_radius(), step_, double(time_), overlap_,
-        [&] { mark(phase_.neighbours); },
-        [&](const particle_selection& s) { model_.pressure_pass(s, particles_); },
+        [&] { mark(phase_.neighbours); }, [&](const particle_selection& s) { model_.pressure_pass(s, particles_); },
         [&]([[maybe_unused]] const particle_selection& s) {
           if constexpr (has_stress_pass) model_.stress_pass(s, particles_, cells_, kernel_);
         },

@@ -26,23 +26,23 @@ concept simulation_model = requires(M& m, const M& cm, const scenes::scene<M::di
                                     typename M::real_type dt, memory::scratch_pool<typename M::space>& scratch,
                                     const neighbours::domain<M::dim, typename M::real_type>& box,
                                     const rank_link<typename M::set_type>* link, const std::uint8_t* skip) {
-  requires std::same_as<decltype(M::dim), const int>;                          // 2 or 3
-  typename M::real_type;                                                       // float or double
-  typename M::space;                                                           // memory::device or memory::host
-  typename M::field_types;                                                     // the fields of a particle
-  typename M::set_type;                                                        // particle_set of those fields
-  typename M::host_set;                                                        // the same on the host
-  typename M::kernel_type;                                                     // the smoothing kernel
-  typename M::viscosity_type;                                                  // the viscosity closure
-  typename M::diffusion_type;                                                  // the density diffusion closure
-  typename M::turbulence_type;                                                 // the turbulence closure
-  typename M::eos_type;                                                        // the equation of state
-  typename M::observables;                                                     // what observe() sums up
-  typename M::parameters;                                                      // validate(), h_over_dx, filter_period, order_ties_by_id, cells_per_support
-  requires std::same_as<decltype(M::has_stress_pass), const bool>;             // a pass between pressure and rates
-  requires std::same_as<decltype(M::has_density_filter), const bool>;          // density_filter() every filter_period steps
-  { M::setup_name } -> std::convertible_to<const char*>;                       // names the setup in a device error
-  { M::rates_name } -> std::convertible_to<const char*>;                       // names the evaluation in a launch error
+  requires std::same_as<decltype(M::dim), const int>;  // 2 or 3
+  typename M::real_type;                               // float or double
+  typename M::space;                                   // memory::device or memory::host
+  typename M::field_types;                             // the fields of a particle
+  typename M::set_type;                                // particle_set of those fields
+  typename M::host_set;                                // the same on the host
+  typename M::kernel_type;                             // the smoothing kernel
+  typename M::viscosity_type;                          // the viscosity closure
+  typename M::diffusion_type;                          // the density diffusion closure
+  typename M::turbulence_type;                         // the turbulence closure
+  typename M::eos_type;                                // the equation of state
+  typename M::observables;                             // what observe() sums up
+  typename M::parameters;  // validate(), h_over_dx, filter_period, order_ties_by_id, cells_per_support
+  requires std::same_as<decltype(M::has_stress_pass), const bool>;     // a pass between pressure and rates
+  requires std::same_as<decltype(M::has_density_filter), const bool>;  // density_filter() every filter_period steps
+  { M::setup_name } -> std::convertible_to<const char*>;               // names the setup in a device error
+  { M::rates_name } -> std::convertible_to<const char*>;               // names the evaluation in a launch error
   { M::initial_state(scene, p, true) } -> std::same_as<typename M::host_set>;  // the t = 0 particles of a scene
   M(scene, p);                                                                 // validates scene and parameters
   { cm.params() } -> std::same_as<const typename M::parameters&>;              // the parameters in use
@@ -53,9 +53,9 @@ concept simulation_model = requires(M& m, const M& cm, const scenes::scene<M::di
   cm.predict(set, dt);                                                         // integrator: first stage
   cm.correct(set, dt);                                                         // integrator: second stage
   { cm.next_dt(scratch, set, kernel, skip, link) } -> std::same_as<typename M::real_type>;  // Δt from the rates
-  cm.density_filter(set, cells, kernel);                                       // only called when has_density_filter
-  cm.check_health(scratch, set, box, 1L, dt, skip);                            // throws blow_up_error
-  { cm.observe(scratch, set, skip) } -> std::same_as<typename M::observables>; // sums over the fluid
+  cm.density_filter(set, cells, kernel);                                        // only called when has_density_filter
+  cm.check_health(scratch, set, box, 1L, dt, skip);                             // throws blow_up_error
+  { cm.observe(scratch, set, skip) } -> std::same_as<typename M::observables>;  // sums over the fluid
 };
 
 /// The model of physics P: a specialisation gives `available = true` and

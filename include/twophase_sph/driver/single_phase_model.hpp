@@ -39,9 +39,9 @@ struct simulation_parameters {
   /// Turbulence parameters (for SPS the filter width Δ is the scene's dx, given in a closure_context).
   typename Physics::template turbulence<Dim, Real>::params turbulence{};
   vec<Dim, Real> body_force = vec<Dim, Real>::Zero();  ///< added to gravity (per unit mass)
-  Real cfl = Real(0.2);        ///< Courant factor of the adaptive step [0.2]
-  Real fixed_dt = Real(0);     ///< > 0: use this Δt instead of the adaptive one
-  int filter_period = 30;      ///< steps between density filters (if the physics has one)
+  Real cfl = Real(0.2);                                ///< Courant factor of the adaptive step [0.2]
+  Real fixed_dt = Real(0);                             ///< > 0: use this Δt instead of the adaptive one
+  int filter_period = 30;                              ///< steps between density filters (if the physics has one)
   /// Sort the particles of each cell by id (neighbours::cell_list::order_ties_by_id): results
   /// then do not depend on the history of the memory order, so a decomposed run equals the
   /// single-process run bit for bit [false: the cheaper 32-bit sort].
@@ -113,7 +113,9 @@ class single_phase_model {
   static constexpr const char* rates_name = "wcsph_rates";
 
   single_phase_model(const scenes::scene<Dim, Real>& s, const parameters& p)
-      : prm_(validated(s, p)), gravity_(s.gravity + p.body_force), eos_(p.eos),
+      : prm_(validated(s, p)),
+        gravity_(s.gravity + p.body_force),
+        eos_(p.eos),
         turb_(p.turbulence, closure_context<Real>{s.dx}) {}
 
   /// The particles of scene `s` at t = 0 (hydrostatic density below s.surface_level, mass
@@ -151,18 +153,18 @@ class single_phase_model {
   template <class Cells>
   void stress_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
     if constexpr (has_stress_pass)
-      for_each_selected<launch_type>(Space::policy(), s,
-                        operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type, cells_view_type>{
-                            p.view(), cells.view(p), kernel, turb_});
+      for_each_selected<launch_type>(
+          Space::policy(), s,
+          operators::sps_stress_pass<Dim, Real, view_type, kernel_type, turbulence_type, cells_view_type>{
+              p.view(), cells.view(p), kernel, turb_});
   }
   template <class Cells>
   void rates_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
     for_each_selected<launch_type>(
         Space::policy(), s,
         operators::wcsph_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, turbulence_type,
-                               cells_view_type>{
-            p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity}, diffusion_type{prm_.diffusion}, turb_,
-            eos_, gravity_});
+                               cells_view_type>{p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity},
+                                                diffusion_type{prm_.diffusion}, turb_, eos_, gravity_});
   }
 
   void predict(set_type& p, Real dt) const {
@@ -199,7 +201,8 @@ class single_phase_model {
   void density_filter(set_type& p, const Cells& cells, const kernel_type& kernel) const {
     const auto v = p.view();
     Real* out = thrust::raw_pointer_cast(p.template component<fields::density_rate>().data());
-    for_all(p, operators::shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells.view(p), kernel, out});
+    for_all(p, operators::shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells.view(p), kernel,
+                                                                                              out});
     for_all(p, detail::copy_density<view_type, Real>{v, out});
     check_launch("shepard filter");
   }

@@ -94,9 +94,9 @@ class two_phase_model {
       const bool wall = s.kind[i] != std::uint8_t(fields::particle_kind::fluid);
       const double alpha = s.sediment_fraction.empty() ? 0.0 : double(s.sediment_fraction[i]);
       const double depth = std::max(0.0, double(s.surface_level) - double(s.position[i][Dim - 1]));
-      const double p0 = !s.pressure.empty()  ? double(s.pressure[i])
-                        : !mixture.empty()   ? double(mixture[std::size_t(i)])
-                                             : double(prm.eos.rho_f0) * g * depth;
+      const double p0 = !s.pressure.empty() ? double(s.pressure[i])
+                        : !mixture.empty()  ? double(mixture[std::size_t(i)])
+                                            : double(prm.eos.rho_f0) * g * depth;
       double q = eos.water_partial_density(p0, alpha);
       if (wall) q = std::max(q, double(prm.eos.rho_f0));
       const Real mass = Real(q * cell);
@@ -115,7 +115,8 @@ class two_phase_model {
   const eos_type& eos() const { return eos_; }
 
   void pressure_pass(const particle_selection& s, set_type& p) const {
-    for_each_selected<launch_type>(Space::policy(), s, operators::update_mixture_pressure<view_type, Real>{p.view(), eos_});
+    for_each_selected<launch_type>(Space::policy(), s,
+                                   operators::update_mixture_pressure<view_type, Real>{p.view(), eos_});
   }
   template <class Cells>
   void stress_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
@@ -130,26 +131,26 @@ class two_phase_model {
   template <class Cells>
   void rates_pass(const particle_selection& s, set_type& p, const Cells& cells, const kernel_type& kernel) const {
     const drag_type drag(prm_.drag, context_);
-    for_each_selected<launch_type>(Space::policy(), s,
-                      operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type,
-                                                 flux_type, drag_type, turbulence_type, has_stress_pass, cells_view_type>{
-                          p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity},
-                          diffusion_type{prm_.diffusion}, flux_type(prm_.sediment_flux, context_, drag), drag,
-                          turbulence_type(prm_.turbulence, context_), eos_,
-                          operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor,
-                                                                    hydrostatic_level_, hydrostatic_gradient_}});
+    for_each_selected<launch_type>(
+        Space::policy(), s,
+        operators::two_phase_rates<Dim, Real, view_type, kernel_type, viscosity_type, diffusion_type, flux_type,
+                                   drag_type, turbulence_type, has_stress_pass, cells_view_type>{
+            p.view(), cells.view(p), kernel, viscosity_type{prm_.viscosity}, diffusion_type{prm_.diffusion},
+            flux_type(prm_.sediment_flux, context_, drag), drag, turbulence_type(prm_.turbulence, context_), eos_,
+            operators::two_phase_constants<Dim, Real>{gravity_, prm_.rho_s, prm_.alpha_floor, hydrostatic_level_,
+                                                      hydrostatic_gradient_}});
   }
 
   void predict(set_type& p, Real dt) const {
     const auto v = p.view();
-    for_all(p, integrators::two_phase_predict<view_type, Real, drag_type>{v, dt, drag_type(prm_.drag, context_), prm_.rho_s,
-                                                                           prm_.held_axes});
+    for_all(p, integrators::two_phase_predict<view_type, Real, drag_type>{v, dt, drag_type(prm_.drag, context_),
+                                                                          prm_.rho_s, prm_.held_axes});
     for_all(p, boundaries::wall_density_floor<view_type, Real>{v, prm_.eos.rho_f0});
   }
   void correct(set_type& p, Real dt) const {
     const auto v = p.view();
-    for_all(p, integrators::two_phase_correct<view_type, Real, drag_type>{v, dt, drag_type(prm_.drag, context_), prm_.rho_s,
-                                                                           prm_.held_axes});
+    for_all(p, integrators::two_phase_correct<view_type, Real, drag_type>{v, dt, drag_type(prm_.drag, context_),
+                                                                          prm_.rho_s, prm_.held_axes});
     for_all(p, boundaries::wall_density_floor<view_type, Real>{v, prm_.eos.rho_f0});
   }
 
@@ -180,7 +181,8 @@ class two_phase_model {
   void density_filter(set_type& p, const Cells& cells, const kernel_type& kernel) const {
     const auto v = p.view();
     Real* scratch = thrust::raw_pointer_cast(p.template component<fields::density_rate>().data());
-    for_all(p, operators::mixture_shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells.view(p), kernel, scratch});
+    for_all(p, operators::mixture_shepard_density<Dim, Real, view_type, kernel_type, cells_view_type>{v, cells.view(p),
+                                                                                                      kernel, scratch});
     for_all(p, operators::apply_mixture_shepard<view_type, Real>{v, scratch});
     check_launch("mixture shepard filter");
   }
@@ -214,7 +216,8 @@ class two_phase_model {
             "twophase_sph: parameter hydrostatic_reference needs the scene's gravity along -z only (put other forces "
             "in body_force)");
     }
-    if constexpr (requires(const drag_type& d) { d.validate(); }) drag_type(p.drag, closure_context_of(s, p)).validate();
+    if constexpr (requires(const drag_type& d) { d.validate(); })
+      drag_type(p.drag, closure_context_of(s, p)).validate();
     return p;
   }
 
@@ -256,7 +259,7 @@ class two_phase_model {
   parameters prm_;
   vec<Dim, Real> gravity_;
   eos_type eos_;
-  two_phase_context<Real> context_;  // handed to the closures this model builds
+  two_phase_context<Real> context_;                                    // handed to the closures this model builds
   Real hydrostatic_level_ = Real(0), hydrostatic_gradient_ = Real(0);  // p_h of hydrostatic_reference (0: off)
 };
 

@@ -26,12 +26,12 @@ struct two_phase_parameters {
   typename Physics::template sediment_pressure<Real>::params sediment_pressure{};
   /// Turbulence parameters (the filter width Δ is set to the scene's dx).
   typename Physics::template turbulence<Dim, Real>::params turbulence{};
-  Real rho_s = Real(2650);        ///< grain density (kg/m³) [natural sand]
-  Real alpha_floor = Real(1e-6);  ///< α_s floor inside logarithms [SedFoam's alphaSmall]
+  Real rho_s = Real(2650);                             ///< grain density (kg/m³) [natural sand]
+  Real alpha_floor = Real(1e-6);                       ///< α_s floor inside logarithms [SedFoam's alphaSmall]
   vec<Dim, Real> body_force = vec<Dim, Real>::Zero();  ///< added to gravity, both phases (per unit mass)
-  Real cfl = Real(0.2);     ///< Courant factor of the adaptive step [0.2]
-  Real fixed_dt = Real(0);  ///< > 0: use this Δt instead of the adaptive one
-  int filter_period = 10;   ///< steps between mixture Shepard filters (if the physics has one) [10]
+  Real cfl = Real(0.2);                                ///< Courant factor of the adaptive step [0.2]
+  Real fixed_dt = Real(0);                             ///< > 0: use this Δt instead of the adaptive one
+  int filter_period = 10;  ///< steps between mixture Shepard filters (if the physics has one) [10]
   /// Bit d set: velocities along axis d are held at zero (both phases). For idealised tests only:
   /// the 1-D settling column holds x (bit 0), because a dense suspension over clear water is
   /// Rayleigh–Taylor unstable in 2-D, an instability the 1-D analytical solution excludes. [0]

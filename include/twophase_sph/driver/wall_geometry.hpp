@@ -23,7 +23,8 @@ void copy_wall_geometry(const scenes::scene<Dim, Real>& s, HostSet& host) {
           "twophase_sph: this viscosity needs the wall geometry of the scene (scene::measure_walls_against)");
     for (std::size_t i = 0; i < n; ++i) {
       host.template component<fields::wall_distance>()[i] = have ? s.wall_distance[i] : Real(0);
-      for (int d = 0; d < Dim; ++d) host.template component<fields::wall_normal>(d)[i] = have ? s.wall_normal[i][d] : Real(0);
+      for (int d = 0; d < Dim; ++d)
+        host.template component<fields::wall_normal>(d)[i] = have ? s.wall_normal[i][d] : Real(0);
     }
   }
 }

@@ -63,8 +63,8 @@ TWOPHASE_SPH_FORCEINLINE void hold_axes(const View& v, int i, unsigned mask) {
 }
 template <class View, class Real>
 TWOPHASE_SPH_FORCEINLINE void update_fraction(const View& v, int i) {
-  ref<fields::sediment_fraction>(v, i) =
-      load<fields::sediment_volume>(v, i) * load<fields::density>(v, i) / load<fields::mass>(v, i);
+  ref<fields::sediment_fraction>(v, i) = load<fields::sediment_volume>(v, i) * load<fields::density>(v, i) /
+                                         load<fields::mass>(v, i);
 }
 }  // namespace detail
 
@@ -119,7 +119,8 @@ struct two_phase_correct {
     const vec<Dim, Real> uf1 = load<fields::velocity>(v, i);
     store<fields::position>(v, i, vec<Dim, Real>(load<fields::position_start>(v, i) + (uf0 + uf1) * (Real(0.5) * dt)));
     ref<fields::density>(v, i) = q0 + dt * load<fields::density_rate>(v, i);
-    ref<fields::sediment_volume>(v, i) = load<fields::sediment_volume_start>(v, i) + dt * load<fields::sediment_volume_rate>(v, i);
+    ref<fields::sediment_volume>(v, i) = load<fields::sediment_volume_start>(v, i) +
+                                         dt * load<fields::sediment_volume_rate>(v, i);
     detail::update_fraction<View, Real>(v, i);
   }
 };

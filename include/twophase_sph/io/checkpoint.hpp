@@ -57,8 +57,7 @@ void read_checkpoint_group(const hdf5_file& h5, const char* group, std::map<std:
   if (!h5.exists(group)) return;
   for (const std::string& name : h5.list_datasets(group)) {
     const std::string path = std::string(group) + "/" + name;
-    if (h5.info(path).shape.size() != 1)
-      throw std::runtime_error("dataset '" + path + "' is not one-dimensional");
+    if (h5.info(path).shape.size() != 1) throw std::runtime_error("dataset '" + path + "' is not one-dimensional");
     arrays.emplace(name, h5.read<T>(path));
   }
 }

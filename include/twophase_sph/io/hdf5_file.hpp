@@ -39,24 +39,31 @@ namespace detail {
 
 /// \brief Position of T in scalar_type order, -1 for an unsupported type.
 template <class T>
-inline constexpr int scalar_index =
-    std::is_same_v<T, float> ? 0 : std::is_same_v<T, double> ? 1 : std::is_same_v<T, std::uint8_t> ? 2
-  : std::is_same_v<T, std::uint32_t> ? 3 : std::is_same_v<T, std::int32_t> ? 4 : std::is_same_v<T, std::uint64_t> ? 5
-  : std::is_same_v<T, std::int64_t> ? 6 : -1;
+inline constexpr int scalar_index = std::is_same_v<T, float>           ? 0
+                                    : std::is_same_v<T, double>        ? 1
+                                    : std::is_same_v<T, std::uint8_t>  ? 2
+                                    : std::is_same_v<T, std::uint32_t> ? 3
+                                    : std::is_same_v<T, std::int32_t>  ? 4
+                                    : std::is_same_v<T, std::uint64_t> ? 5
+                                    : std::is_same_v<T, std::int64_t>  ? 6
+                                                                       : -1;
 
 /// \brief The element types hdf5_file reads and writes.
 template <class T>
-concept hdf5_scalar = scalar_index<T> >= 0;
+concept hdf5_scalar = scalar_index<T>
+>= 0;
 
 /// \brief scalar_type of a C++ element type.
 template <hdf5_scalar T>
-constexpr scalar_type scalar_type_of() { return static_cast<scalar_type>(scalar_index<T>); }
+constexpr scalar_type scalar_type_of() {
+  return static_cast<scalar_type>(scalar_index<T>);
+}
 
 /// \brief HDF5 type of `s`: native (in memory) or portable little-endian (in the file).
 inline hid_t h5_type(scalar_type s, bool in_file) {
   const hid_t native[] = {H5T_NATIVE_FLOAT, H5T_NATIVE_DOUBLE, H5T_NATIVE_UINT8, H5T_NATIVE_UINT32,
                           H5T_NATIVE_INT32, H5T_NATIVE_UINT64, H5T_NATIVE_INT64};
-  const hid_t file[] = {H5T_IEEE_F32LE, H5T_IEEE_F64LE, H5T_STD_U8LE,  H5T_STD_U32LE,
+  const hid_t file[] = {H5T_IEEE_F32LE, H5T_IEEE_F64LE, H5T_STD_U8LE, H5T_STD_U32LE,
                         H5T_STD_I32LE,  H5T_STD_U64LE,  H5T_STD_I64LE};
   return (in_file ? file : native)[static_cast<int>(s)];
 }
@@ -73,7 +80,9 @@ class error_silencer {
   error_silencer() noexcept : saved_(H5Eget_auto2(H5E_DEFAULT, &func_, &data_) >= 0) {
     if (saved_) H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   }
-  ~error_silencer() { if (saved_) H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  ~error_silencer() {
+    if (saved_) H5Eset_auto2(H5E_DEFAULT, func_, data_);
+  }
   error_silencer(error_silencer&&) = delete;  // no copies, no moves
 
  private:
@@ -101,7 +110,9 @@ class handle {
   handle(hid_t id, herr_t (*close)(hid_t)) noexcept : id_(id), close_(close) {}
   handle(handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), close_(o.close_) {}
   handle& operator=(handle&&) = delete;
-  ~handle() { if (id_ >= 0) close_(id_); }
+  ~handle() {
+    if (id_ >= 0) close_(id_);
+  }
   [[nodiscard]] hid_t get() const noexcept { return id_; }
 
  private:
@@ -175,8 +186,8 @@ class hdf5_file {
     constexpr scalar_type want = detail::scalar_type_of<T>();
     const dataset_info di = info(name);
     if (di.type != want)
-      fail("read", name, std::string("stored type is ") + detail::to_string(di.type) + ", requested " +
-                             detail::to_string(want));
+      fail("read", name,
+           std::string("stored type is ") + detail::to_string(di.type) + ", requested " + detail::to_string(want));
     std::size_t n = 1;
     for (std::uint64_t d : di.shape) n *= static_cast<std::size_t>(d);
     std::vector<T> out(n);
@@ -252,8 +263,10 @@ class hdf5_file {
   void set_attribute(std::string_view name, std::int64_t v) { set_attr(name, H5T_STD_I64LE, H5T_NATIVE_INT64, &v); }
   /// \brief Any other integer type is stored as int64 (so that `set_attribute("n", 3)` works).
   template <std::integral I>
-    requires(!std::is_same_v<I, bool> && !std::is_same_v<I, std::int64_t>)
-  void set_attribute(std::string_view name, I v) { set_attribute(name, static_cast<std::int64_t>(v)); }
+  requires(!std::is_same_v<I, bool> && !std::is_same_v<I, std::int64_t>) void set_attribute(std::string_view name,
+                                                                                            I v) {
+    set_attribute(name, static_cast<std::int64_t>(v));
+  }
   /// \brief Sets (or replaces) a variable-length UTF-8 string attribute on the file root.
   void set_attribute(std::string_view name, std::string_view v) { set_string_attr(name, v, "."); }
   /// \brief Sets (or replaces) a variable-length UTF-8 string attribute on the dataset `dataset`
@@ -322,7 +335,8 @@ class hdf5_file {
       fail("set up dataset", n);
     constexpr scalar_type s = detail::scalar_type_of<T>();
     const detail::handle ds(
-        H5Dcreate2(id_, n.c_str(), detail::h5_type(s, true), space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+        H5Dcreate2(id_, n.c_str(), detail::h5_type(s, true), space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
+        H5Dclose);
     if (ds.get() < 0) fail("create dataset", n);
     if (H5Sget_simple_extent_npoints(space.get()) > 0 &&
         H5Dwrite(ds.get(), detail::h5_type(s, false), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
@@ -354,7 +368,7 @@ class hdf5_file {
 
   /// The attribute and its type, checked to be a single value of class `expected`.
   std::pair<detail::handle, detail::handle> open_attr(std::string_view name, H5T_class_t expected,
-                                                     std::string_view object = ".") const {
+                                                      std::string_view object = ".") const {
     const std::string n(name), o(object);
     detail::handle a(H5Aopen_by_name(id_, o.c_str(), n.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (a.get() < 0) fail("open attribute", n);

@@ -25,8 +25,9 @@ class progress_reporter {
     const double rate = wall > 0 ? double(n_) * double(step - first_step_) / wall : 0.0;
     const double frac = t_end_ > t0_ ? (t - t0_) / (t_end_ - t0_) : 1.0;
     const double left = frac > 0 ? wall * (1 - frac) / frac : 0.0;
-    std::fprintf(out_, "  t = %9.5f s / %g s  step %8ld  dt %.3e s  %.3e particle-steps/s  wall %7.1f s  left ~%7.1f s\n",
-                 t, t_end_, step, dt, rate, wall, left);
+    std::fprintf(out_,
+                 "  t = %9.5f s / %g s  step %8ld  dt %.3e s  %.3e particle-steps/s  wall %7.1f s  left ~%7.1f s\n", t,
+                 t_end_, step, dt, rate, wall, left);
     std::fflush(out_);
     last_ = now;
   }

@@ -107,7 +107,8 @@ void get_field(Set& h, const Data& data, const std::filesystem::path& path) {
     else if constexpr (std::is_same_v<T, std::uint32_t>) v = data.u32.count(key) ? &data.u32.at(key) : nullptr;
     else v = data.u8.count(key) ? &data.u8.at(key) : nullptr;
     if (!v || v->size() != std::size_t(h.size()))
-      throw std::runtime_error("checkpoint " + path.string() + ": field '" + key + "' is missing or has the wrong length");
+      throw std::runtime_error("checkpoint " + path.string() + ": field '" + key +
+                               "' is missing or has the wrong length");
     auto& dst = h.template component<Tag>(c);
     for (std::size_t i = 0; i < v->size(); ++i) dst[i] = (*v)[i];
   }

@@ -56,13 +56,13 @@ struct snapshot_field {
 
   /// \brief A scalar field viewing `values` (a contiguous range of float, double, uint8 or uint32).
   template <std::ranges::contiguous_range R>
-    requires std::is_constructible_v<snapshot_values, std::span<const std::ranges::range_value_t<R>>>
+  requires std::is_constructible_v<snapshot_values, std::span<const std::ranges::range_value_t<R>>>
   static snapshot_field scalar(std::string name, const R& values, std::string units = {}) {
     return {std::move(name), 1, std::span<const std::ranges::range_value_t<R>>(values), std::move(units)};
   }
   /// \brief A vector field viewing `values` as N × dim interleaved components (dim = 2 or 3).
   template <std::ranges::contiguous_range R>
-    requires std::is_constructible_v<snapshot_values, std::span<const std::ranges::range_value_t<R>>>
+  requires std::is_constructible_v<snapshot_values, std::span<const std::ranges::range_value_t<R>>>
   static snapshot_field vector(std::string name, const R& values, int dim, std::string units = {}) {
     return {std::move(name), dim, std::span<const std::ranges::range_value_t<R>>(values), std::move(units)};
   }
@@ -200,7 +200,8 @@ class snapshot_series {
     std::string x =
         "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
         "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n <Domain>\n"
-        "  <Grid Name=\"" + base_ + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        "  <Grid Name=\"" +
+        base_ + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const snapshot_entry& e : entries_) x += grid_xml(e, true);
     return x + "  </Grid>\n </Domain>\n</Xdmf>\n";
   }
@@ -294,8 +295,8 @@ class snapshot_series {
     return std::visit(
         [&](auto s) -> dataset_info {
           using T = std::remove_const_t<typename decltype(s)::element_type>;
-          const dataset_info di{detail::scalar_type_of<T>(), comps == 1 ? std::vector<std::uint64_t>{n}
-                                                                       : std::vector<std::uint64_t>{n, 3}};
+          const dataset_info di{detail::scalar_type_of<T>(),
+                                comps == 1 ? std::vector<std::uint64_t>{n} : std::vector<std::uint64_t>{n, 3}};
           if (comps == 1) return h5.write(name, s), di;
           if (comps == 3) return h5.write_matrix(name, s.data(), n, 3), di;
           std::vector<T> padded(n * 3, T{0});
@@ -307,8 +308,9 @@ class snapshot_series {
   }
   snapshot_entry read_entry(const std::filesystem::path& path, std::size_t index) const {
     const hdf5_file h5(path, hdf5_file::mode::read_only);
-    snapshot_entry e{index, h5.get_attribute_double("time"), h5.get_attribute_int64("step"), 0,
-                     path.filename().string(), scalar_type::other, {}};
+    snapshot_entry e{index, h5.get_attribute_double("time"), h5.get_attribute_int64("step"),
+                     0,     path.filename().string(),        scalar_type::other,
+                     {}};
     const dataset_info pos = h5.info("position");
     if (pos.shape.size() != 2 || pos.shape[1] != 3 || pos.type > scalar_type::float64 ||
         h5.info("connectivity").type != connectivity_type(pos.shape[0]))

@@ -18,8 +18,12 @@ struct cubic_spline {
   static constexpr const char* name = "cubic_spline";
 
   TWOPHASE_SPH_INLINE explicit cubic_spline(Real h)
-      : h_(h), inv_h_(Real(1) / h), support_(support_factor * h),
-        sigma_((Dim == 2 ? Real(10) / (Real(7) * pi<Real>) : Real(1) / pi<Real>)*detail::inverse_power<Dim>(Real(1) / h)) {}
+      : h_(h),
+        inv_h_(Real(1) / h),
+        support_(support_factor * h),
+        sigma_(
+            (Dim == 2 ? Real(10) / (Real(7) * pi<Real>) : Real(1) / pi<Real>)*detail::inverse_power<Dim>(Real(1) / h)) {
+  }
 
   TWOPHASE_SPH_FORCEINLINE Real h() const { return h_; }
   TWOPHASE_SPH_FORCEINLINE Real support_radius() const { return support_; }

@@ -18,7 +18,9 @@ struct quintic_spline {
   static constexpr const char* name = "quintic_spline";
 
   TWOPHASE_SPH_INLINE explicit quintic_spline(Real h)
-      : h_(h), inv_h_(Real(1) / h), support_(support_factor * h),
+      : h_(h),
+        inv_h_(Real(1) / h),
+        support_(support_factor * h),
         sigma_((Dim == 2 ? Real(7) / (Real(478) * pi<Real>) : Real(1) / (Real(120) * pi<Real>)) *
                detail::inverse_power<Dim>(Real(1) / h)) {}
 

@@ -17,7 +17,9 @@ struct wendland_c2 {
   static constexpr const char* name = "wendland_c2";
 
   TWOPHASE_SPH_INLINE explicit wendland_c2(Real h)
-      : h_(h), inv_h_(Real(1) / h), support_(support_factor * h),
+      : h_(h),
+        inv_h_(Real(1) / h),
+        support_(support_factor * h),
         sigma_((Dim == 2 ? Real(7) / (Real(4) * pi<Real>) : Real(21) / (Real(16) * pi<Real>)) *
                detail::inverse_power<Dim>(Real(1) / h)) {}
 

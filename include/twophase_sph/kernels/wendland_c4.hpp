@@ -17,7 +17,9 @@ struct wendland_c4 {
   static constexpr const char* name = "wendland_c4";
 
   TWOPHASE_SPH_INLINE explicit wendland_c4(Real h)
-      : h_(h), inv_h_(Real(1) / h), support_(support_factor * h),
+      : h_(h),
+        inv_h_(Real(1) / h),
+        support_(support_factor * h),
         sigma_((Dim == 2 ? Real(9) / (Real(4) * pi<Real>) : Real(495) / (Real(256) * pi<Real>)) *
                detail::inverse_power<Dim>(Real(1) / h)) {}
 

@@ -27,7 +27,8 @@ inline void check_mpi(int code, const char* call) {
   char text[MPI_MAX_ERROR_STRING];
   int len = 0;
   MPI_Error_string(code, text, &len);
-  throw std::runtime_error(std::string("twophase_sph::mpi: ") + call + " failed: " + std::string(text, std::size_t(len)));
+  throw std::runtime_error(std::string("twophase_sph::mpi: ") + call +
+                           " failed: " + std::string(text, std::size_t(len)));
 }
 
 /// True when the MPI library can read and write CUDA device memory (Open MPI built with CUDA
@@ -44,9 +45,9 @@ inline bool mpi_is_cuda_aware() {
 /// buffers, and this object, must stay in place until communicator::wait has returned.
 struct pending_all_to_all {
   MPI_Request request = MPI_REQUEST_NULL;
-  bool started = false;                 ///< true from start_all_to_all until wait
-  std::vector<int> sc, sd, rc, rd;      ///< byte counts and displacements (MPI reads them until done)
-  std::vector<std::size_t> received;    ///< bytes received from each rank
+  bool started = false;               ///< true from start_all_to_all until wait
+  std::vector<int> sc, sd, rc, rd;    ///< byte counts and displacements (MPI reads them until done)
+  std::vector<std::size_t> received;  ///< bytes received from each rank
 };
 
 /// A non-owning handle on an MPI communicator with the collectives of a decomposed run.
@@ -66,10 +67,18 @@ class communicator {
   int size() const { return size_; }
   bool is_root() const { return rank_ == 0; }
 
-  void max_all(double* v, int n) const { check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce(max)"); }
-  void min_all(double* v, int n) const { check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MIN, comm_), "MPI_Allreduce(min)"); }
-  void sum_all(double* v, int n) const { check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, comm_), "MPI_Allreduce(sum)"); }
-  void sum_all(long* v, int n) const { check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_LONG, MPI_SUM, comm_), "MPI_Allreduce(sum)"); }
+  void max_all(double* v, int n) const {
+    check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce(max)");
+  }
+  void min_all(double* v, int n) const {
+    check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MIN, comm_), "MPI_Allreduce(min)");
+  }
+  void sum_all(double* v, int n) const {
+    check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, comm_), "MPI_Allreduce(sum)");
+  }
+  void sum_all(long* v, int n) const {
+    check_mpi(MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_LONG, MPI_SUM, comm_), "MPI_Allreduce(sum)");
+  }
   bool any_all(bool local) const {
     int v = local ? 1 : 0;
     check_mpi(MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_LOR, comm_), "MPI_Allreduce(lor)");
@@ -93,8 +102,8 @@ class communicator {
                                       RecvBuffer& recv) const {
     pending_all_to_all op;
     exchange_counts(send_bytes, recv, op);
-    check_mpi(MPI_Alltoallv(send, op.sc.data(), op.sd.data(), MPI_BYTE, raw(recv), op.rc.data(), op.rd.data(),
-                            MPI_BYTE, comm_),
+    check_mpi(MPI_Alltoallv(send, op.sc.data(), op.sd.data(), MPI_BYTE, raw(recv), op.rc.data(), op.rd.data(), MPI_BYTE,
+                            comm_),
               "MPI_Alltoallv");
     return op.received;
   }

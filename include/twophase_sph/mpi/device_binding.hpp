@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace twophase_sph::mpi {
 
 /// The rank of this process among the ranks of `comm` on the same node.

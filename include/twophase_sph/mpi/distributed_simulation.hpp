@@ -46,8 +46,8 @@ namespace twophase_sph::mpi {
 
 /// Options of the decomposition (defaults in brackets).
 struct decomposition_options {
-  int axis = -1;             ///< slab axis: 0 … Dim-1, or -1 for the longest axis of the box [-1]
-  int rebalance_every = 0;   ///< steps between rebalances by particle count; 0 = never [0]
+  int axis = -1;                      ///< slab axis: 0 … Dim-1, or -1 for the longest axis of the box [-1]
+  int rebalance_every = 0;            ///< steps between rebalances by particle count; 0 = never [0]
   bool direct_device_buffers = true;  ///< device buffers straight to a CUDA-aware MPI [true]
   /// compute the interior while the ghosts travel (core/overlapped_evaluation.hpp); the
   /// results are the same bit for bit either way [true]
@@ -132,8 +132,7 @@ class distributed_simulation {
     std::vector<vec<Dim, Real>> x(std::size_t(mine.size()));
     for (int i = 0; i < mine.size(); ++i)
       for (int d = 0; d < Dim; ++d) x[std::size_t(i)][d] = mine.template component<fields::position>(d)[std::size_t(i)];
-    std::vector<long> counts =
-        slab_decomposition<Dim, Real>::columns_of(local_.domain(), support_, slabs_.axis(), x);
+    std::vector<long> counts = slab_decomposition<Dim, Real>::columns_of(local_.domain(), support_, slabs_.axis(), x);
     comm_.sum_all(counts.data(), int(counts.size()));
     slabs_ = slab_decomposition<Dim, Real>::balanced(local_.domain(), support_, slabs_.axis(), comm_.size(), counts);
     link_.set_decomposition(slabs_);
@@ -234,8 +233,8 @@ class distributed_simulation {
   /// (sediment and no pressure given): a rank's part of a column cannot integrate the column.
   static bool needs_mixture_pressure(const scenes::scene<Dim, Real>& s) {
     if constexpr (!Physics::is_two_phase) return false;
-    return s.pressure.empty() && std::any_of(s.sediment_fraction.begin(), s.sediment_fraction.end(),
-                                             [](Real a) { return a != Real(0); });
+    return s.pressure.empty() &&
+           std::any_of(s.sediment_fraction.begin(), s.sediment_fraction.end(), [](Real a) { return a != Real(0); });
   }
 
   /// The t = 0 state of the scene particles in this rank's slab, with their ids in the scene.

@@ -32,7 +32,9 @@ namespace twophase_sph::mpi {
 class distributed_series {
  public:
   distributed_series(const communicator& comm, std::filesystem::path dir, std::string base)
-      : comm_(comm), dir_(std::move(dir)), base_(std::move(base)),
+      : comm_(comm),
+        dir_(std::move(dir)),
+        base_(std::move(base)),
         mine_(dir_, rank_base(base_, comm.rank()), io::snapshot_series::open_mode::truncate) {
     if (comm_.is_root()) {
       std::error_code ec;
@@ -69,7 +71,9 @@ class distributed_series {
 
   /// String attributes written on the root of this rank's later snapshot files (see
   /// io::snapshot_series::set_run_attributes).
-  void set_run_attributes(std::map<std::string, std::string> attributes) { mine_.set_run_attributes(std::move(attributes)); }
+  void set_run_attributes(std::map<std::string, std::string> attributes) {
+    mine_.set_run_attributes(std::move(attributes));
+  }
 
   /// `<dir>/<base>.xdmf` (written by rank 0).
   std::filesystem::path xdmf_path() const { return dir_ / (base_ + ".xdmf"); }
@@ -96,7 +100,8 @@ class distributed_series {
     std::string x =
         "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
         "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n <Domain>\n"
-        "  <Grid Name=\"" + base_ + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+        "  <Grid Name=\"" +
+        base_ + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::size_t k = 0; k < times_.size(); ++k) {
       x += "  <Grid Name=\"" + base_ + "_" + std::to_string(k) +
            "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n   <Time Value=\"" +

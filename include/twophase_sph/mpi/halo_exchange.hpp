@@ -192,8 +192,8 @@ class halo_exchange final : public rank_link<Set> {
     interior_flag_.resize(std::size_t(count));
     thrust::for_each(policy, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(count),
                      detail::mark_interior<Dim, Real, typename Set::const_view_type>{
-                         p.view(), box_, slabs_.view(thrust::raw_pointer_cast(first_columns_.data())),
-                         comm_.rank(), rings, thrust::raw_pointer_cast(interior_flag_.data())});
+                         p.view(), box_, slabs_.view(thrust::raw_pointer_cast(first_columns_.data())), comm_.rank(),
+                         rings, thrust::raw_pointer_cast(interior_flag_.data())});
     interior.resize(std::size_t(count));
     border.resize(std::size_t(count));
     const thrust::counting_iterator<std::uint32_t> first(0), last{std::uint32_t(count)};
@@ -298,7 +298,8 @@ class halo_exchange final : public rank_link<Set> {
 
   /// Drops the ghosts of the last exchange (a stable compaction: owned order kept).
   void drop_ghosts(Set& p) {
-    if (pending_.started) throw std::logic_error("twophase_sph::mpi::halo_exchange: the last exchange was not finished");
+    if (pending_.started)
+      throw std::logic_error("twophase_sph::mpi::halo_exchange: the last exchange was not finished");
     if (ghost_count_ > 0) {
       auto policy = Space::policy(pool_);
       index_.resize(std::size_t(p.size()));

@@ -25,11 +25,11 @@ struct slab_view {
   const int* first_column = nullptr;  ///< ranks + 1 entries: slab q holds columns [first_column[q], first_column[q+1])
   int ranks = 1;
   int axis = 0;
-  int columns = 1;     ///< cells along the axis
-  Real lo = Real(0);   ///< domain bounds along the axis
+  int columns = 1;           ///< cells along the axis
+  Real lo = Real(0);         ///< domain bounds along the axis
   Real inv_width = Real(1);  ///< columns per metre (as cell_grid computes it)
-  double width = 1;    ///< column width (m)
-  double length = 1;   ///< domain length along the axis (m)
+  double width = 1;          ///< column width (m)
+  double length = 1;         ///< domain length along the axis (m)
   bool periodic = false;
 
   /// The column of coordinate x (already wrapped on a periodic axis), clamped like cell_grid.
@@ -42,7 +42,8 @@ struct slab_view {
     int a = 0, b = ranks - 1;
     while (a < b) {
       const int m = (a + b + 1) / 2;
-      if (first_column[m] <= c) a = m; else b = m - 1;
+      if (first_column[m] <= c) a = m;
+      else b = m - 1;
     }
     return a;
   }
@@ -96,8 +97,10 @@ class slab_decomposition {
     }
     for (; q < ranks; ++q) s.first_[std::size_t(q)] = s.columns_;
     // ... then every slab gets at least one column
-    for (q = 1; q < ranks; ++q) s.first_[std::size_t(q)] = std::max(s.first_[std::size_t(q)], s.first_[std::size_t(q - 1)] + 1);
-    for (q = ranks - 1; q >= 1; --q) s.first_[std::size_t(q)] = std::min(s.first_[std::size_t(q)], s.first_[std::size_t(q + 1)] - 1);
+    for (q = 1; q < ranks; ++q)
+      s.first_[std::size_t(q)] = std::max(s.first_[std::size_t(q)], s.first_[std::size_t(q - 1)] + 1);
+    for (q = ranks - 1; q >= 1; --q)
+      s.first_[std::size_t(q)] = std::min(s.first_[std::size_t(q)], s.first_[std::size_t(q + 1)] - 1);
     return s;
   }
 

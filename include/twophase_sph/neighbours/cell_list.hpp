@@ -149,8 +149,9 @@ class cell_list {
     // 2. keys, 3. sort, 4. reorder every field
     keys_.resize(n);
     permutation_.resize(n);
-    thrust::for_each(policy, first, last,
-                     detail::compute_keys<Dim, Real, Order, decltype(pv)>{pv, grid_, thrust::raw_pointer_cast(keys_.data())});
+    thrust::for_each(
+        policy, first, last,
+        detail::compute_keys<Dim, Real, Order, decltype(pv)>{pv, grid_, thrust::raw_pointer_cast(keys_.data())});
     sort_keys(pv, keys_, permutation_, n);
     particles.reorder(permutation_);
 
@@ -193,12 +194,14 @@ class cell_list {
     if (bad != flags_.end()) report_outside(tail, int(bad - flags_.begin()), box);
     tail_keys_.resize(m);
     tail_permutation_.resize(m);
+    thrust::for_each(
+        policy, first, last,
+        detail::compute_keys<Dim, Real, Order, decltype(tv)>{tv, grid_, thrust::raw_pointer_cast(tail_keys_.data())});
     thrust::for_each(policy, first, last,
-                     detail::compute_keys<Dim, Real, Order, decltype(tv)>{tv, grid_, thrust::raw_pointer_cast(tail_keys_.data())});
-    thrust::for_each(policy, first, last,
-                     detail::flag_occupied_cell<Dim, Real, Order>{
-                         grid_, thrust::raw_pointer_cast(tail_keys_.data()), thrust::raw_pointer_cast(cell_begin_.data()),
-                         thrust::raw_pointer_cast(cell_end_.data()), thrust::raw_pointer_cast(flags_.data())});
+                     detail::flag_occupied_cell<Dim, Real, Order>{grid_, thrust::raw_pointer_cast(tail_keys_.data()),
+                                                                  thrust::raw_pointer_cast(cell_begin_.data()),
+                                                                  thrust::raw_pointer_cast(cell_end_.data()),
+                                                                  thrust::raw_pointer_cast(flags_.data())});
     if (thrust::find_if(policy, flags_.begin(), flags_.end(), detail::is_flagged{}) != flags_.end())
       throw std::logic_error("twophase_sph: cell_list::append_sorted: a tail particle lies in a cell of the set");
     sort_keys(tv, tail_keys_, tail_permutation_, m);
@@ -270,7 +273,8 @@ class cell_list {
     for (int d = 0; d < Dim; ++d) os << (d ? ", " : "") << particles.template component<fields::position>(d)[i];
     os << ") is ";
     bool finite = true;
-    for (int d = 0; d < Dim; ++d) finite = finite && std::isfinite(double(particles.template component<fields::position>(d)[i]));
+    for (int d = 0; d < Dim; ++d)
+      finite = finite && std::isfinite(double(particles.template component<fields::position>(d)[i]));
     if (!finite) {
       os << "not finite";
     } else {
@@ -308,7 +312,7 @@ class cell_list {
   cell_grid<Dim, Real> grid_{};
   vector_type<std::uint32_t> keys_, permutation_, cell_begin_, cell_end_;
   vector_type<std::uint8_t> flags_;
-  vector_type<std::uint64_t> wide_keys_;  // only with order_ties_by_id
+  vector_type<std::uint64_t> wide_keys_;                     // only with order_ties_by_id
   vector_type<std::uint32_t> tail_keys_, tail_permutation_;  // only with append_sorted
   bool ties_by_id_ = false;
   int cells_per_support_ = 1;

@@ -99,11 +99,17 @@ struct cell_list_view {
           if (g > Real(0)) gap2 += g * g;
           shift[d] = Real(0);
           if (c < 0) {
-            if (!grid.box.periodic[d]) { inside = false; break; }
+            if (!grid.box.periodic[d]) {
+              inside = false;
+              break;
+            }
             c += grid.n[d];
             shift[d] = grid.box.length(d);  // b's image sits one period below: r_ab grows by L
           } else if (c >= grid.n[d]) {
-            if (!grid.box.periodic[d]) { inside = false; break; }
+            if (!grid.box.periodic[d]) {
+              inside = false;
+              break;
+            }
             c -= grid.n[d];
             shift[d] = -grid.box.length(d);
           }

@@ -13,7 +13,8 @@
 
 namespace twophase_sph::operators {
 
-template <int Dim, class Real, class View, class Kernel, class Turbulence, class Cells = neighbours::cell_list_view<Dim, Real>>
+template <int Dim, class Real, class View, class Kernel, class Turbulence,
+          class Cells = neighbours::cell_list_view<Dim, Real>>
 struct sps_stress_pass {
   View v;
   Cells cells;  ///< a neighbours::cell_list_view

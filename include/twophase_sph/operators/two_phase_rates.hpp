@@ -155,8 +155,8 @@ struct two_phase_rates {
       const Real rho_f_b = q_b / (Real(1) - alpha_b);
       if constexpr (Diffusion::enabled) {  // δ-SPH on the intrinsic water density (fluid pairs)
         if (fluid_b)
-          drho_f += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_f_a, rho_f_b, vol_b}, h,
-                                   eos.prm.c0, k.gravity, eos.b);
+          drho_f += diffusion.rate(closures::diffusion_pair<Dim, Real>{r_ab, f, rho_f_a, rho_f_b, vol_b}, h, eos.prm.c0,
+                                   k.gravity, eos.b);
       }
       vec<Dim, Real> u_visc = uf_ab;
       if constexpr (Viscosity::no_slip_walls) {
@@ -176,7 +176,9 @@ struct two_phase_rates {
         for (int i = 0; i < Dim; ++i)
           for (int j = 0; j < Dim; ++j) {
             const int c = closures::symmetric_index<Dim>(i, j);
-            stress_f[i] += vol_b * (v.template data<fields::water_stress>(c)[a] + v.template data<fields::water_stress>(c)[b]) * grad_w[j];
+            stress_f[i] += vol_b *
+                           (v.template data<fields::water_stress>(c)[a] + v.template data<fields::water_stress>(c)[b]) *
+                           grad_w[j];
           }
       }
       if (!fluid_b) {
@@ -188,8 +190,8 @@ struct two_phase_rates {
       }
       const vec<Dim, Real> w_b = load<fields::sediment_velocity>(v, b) - load<fields::velocity>(v, b);
       const Real wa_g = dot<Dim, Real>(w_a, grad_w), wb_g = dot<Dim, Real>(w_b, grad_w);
-flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
-                                alpha_a, alpha_b, wa_g, wb_g, norm2<Dim, Real>(w_a), norm2<Dim, Real>(w_b), -f * r});
+      flux += vol_b * sediment_flux.pair(closures::sediment_flux_pair<Real>{
+                          alpha_a, alpha_b, wa_g, wb_g, norm2<Dim, Real>(w_a), norm2<Dim, Real>(w_b), -f * r});
       if (wb_g < Real(0)) momentum += (us_a - load<fields::sediment_velocity>(v, b)) * (vol_b * wb_g);
       if constexpr (HasStress || Turbulence::enabled) {
         const Real ln_ratio = std::log(alpha_b > k.alpha_floor ? alpha_b : k.alpha_floor) - la;

@@ -18,9 +18,9 @@
 /// two_phase_rates.hpp: the nested-gradient form let pressure noise grow over a settled bed).
 #pragma once
 
+#include "twophase_sph/closures/turbulence.hpp"
 #include "twophase_sph/core/fields.hpp"
 #include "twophase_sph/core/particle_view.hpp"
-#include "twophase_sph/closures/turbulence.hpp"
 #include "twophase_sph/neighbours/cell_list_view.hpp"
 
 #include <cmath>
@@ -40,7 +40,8 @@ TWOPHASE_SPH_FORCEINLINE Real strain_rate_magnitude(const mat<Dim, Real>& G) {
 }
 
 /// \tparam Pressure a sediment-pressure policy; \tparam Turbulence no_turbulence or damped_smagorinsky.
-template <int Dim, class Real, class View, class Kernel, class Pressure, class Turbulence, class Cells = neighbours::cell_list_view<Dim, Real>>
+template <int Dim, class Real, class View, class Kernel, class Pressure, class Turbulence,
+          class Cells = neighbours::cell_list_view<Dim, Real>>
 struct two_phase_stress_pass {
   View v;
   Cells cells;  ///< a neighbours::cell_list_view

@@ -32,7 +32,8 @@ struct update_pressure {
 
 /// The rates functor. \tparam Kernel a smoothing kernel; \tparam Viscosity and \tparam Diffusion
 /// policies from closures/ (see their files for what they must provide).
-template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Turbulence, class Cells = neighbours::cell_list_view<Dim, Real>>
+template <int Dim, class Real, class View, class Kernel, class Viscosity, class Diffusion, class Turbulence,
+          class Cells = neighbours::cell_list_view<Dim, Real>>
 struct wcsph_rates {
   View v;
   Cells cells;  ///< a neighbours::cell_list_view
@@ -95,7 +96,8 @@ struct wcsph_rates {
           u_visc = u_ab * viscosity.beta(d_a, d_b);
         }
       }
-      acc += viscosity.acceleration(closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, rho_a, rho_b, m_b, c_ab, h});
+      acc += viscosity.acceleration(
+          closures::pair_state<Dim, Real>{r_ab, u_visc, grad_w, r2, rho_a, rho_b, m_b, c_ab, h});
     });
     ref<fields::density_rate>(v, a) = drho;
     store<fields::acceleration>(v, a, fluid_a ? vec<Dim, Real>(acc + gravity) : vec<Dim, Real>::Zero());

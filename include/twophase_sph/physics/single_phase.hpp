@@ -76,7 +76,8 @@ struct turbulence : option<turbulence_key, policy_family<T>> {};
 /// Selects the density filter: filters::none or filters::shepard (density_filter_closure).
 template <class F>
 struct density_filter : option<density_filter_key, F> {
-  static_assert(check_density_filter<F>(), "twophase_sph: tps::density_filter<F> takes filters::none or filters::shepard");
+  static_assert(check_density_filter<F>(),
+                "twophase_sph: tps::density_filter<F> takes filters::none or filters::shepard");
 };
 
 /// The single-phase (water only) physics. See the file comment for the options.
@@ -108,12 +109,14 @@ struct single_phase {
   // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
   static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),
                 "twophase_sph: tps::viscosity<V> needs a viscosity closure family V<Dim, Real> (see above)");
-  static_assert(check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
-                    check_density_diffusion<density_diffusion<3, double>, 3, double>(),
-                "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
-  static_assert(check_sps_turbulence<turbulence<2, float>, 2, float>() &&
-                    check_sps_turbulence<turbulence<3, double>, 3, double>(),
-                "twophase_sph: tps::turbulence<T> needs a single-phase turbulence closure family T<Dim, Real> (see above)");
+  static_assert(
+      check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
+          check_density_diffusion<density_diffusion<3, double>, 3, double>(),
+      "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
+  static_assert(
+      check_sps_turbulence<turbulence<2, float>, 2, float>() &&
+          check_sps_turbulence<turbulence<3, double>, 3, double>(),
+      "twophase_sph: tps::turbulence<T> needs a single-phase turbulence closure family T<Dim, Real> (see above)");
   static_assert(check_density_filter<density_filter>(), "twophase_sph: tps::density_filter<F> needs a density filter");
   static_assert(check_equation_of_state<closures::tait<float>, float>() &&
                     check_equation_of_state<closures::tait<double>, double>(),

@@ -66,9 +66,9 @@ struct sediment_pressure : option<sediment_pressure_key, real_policy_family<P>> 
 /// The two-phase physics. See the file comment for the options.
 template <class... Options>
 struct two_phase {
-  using accepted = option_keys<kernel_key, cell_order_key, viscosity_key, density_diffusion_key, drag_key,
-                               sediment_flux_key, sediment_pressure_key, turbulence_key, density_filter_key,
-                               neighbour_visits_key, pass_launch_key>;
+  using accepted =
+      option_keys<kernel_key, cell_order_key, viscosity_key, density_diffusion_key, drag_key, sediment_flux_key,
+                  sediment_pressure_key, turbulence_key, density_filter_key, neighbour_visits_key, pass_launch_key>;
   static_assert(check_options<accepted, Options...>(), "twophase_sph: invalid two_phase options (see above)");
 
   static constexpr bool is_two_phase = true;
@@ -80,8 +80,8 @@ struct two_phase {
   using viscosity = typename option_value_t<viscosity_key, policy_family<closures::artificial_monaghan>,
                                             Options...>::template type<Dim, Real>;
   template <int Dim, class Real>
-  using density_diffusion = typename option_value_t<density_diffusion_key, policy_family<closures::no_density_diffusion>,
-                                                    Options...>::template type<Dim, Real>;
+  using density_diffusion = typename option_value_t<
+      density_diffusion_key, policy_family<closures::no_density_diffusion>, Options...>::template type<Dim, Real>;
   template <class Real>
   using drag = typename option_value_t<drag_key, real_policy_family<closures::hindered_settling_drag>,
                                        Options...>::template type<Real>;
@@ -89,9 +89,8 @@ struct two_phase {
   using sediment_flux = typename option_value_t<sediment_flux_key, policy_family<closures::rusanov_flux>,
                                                 Options...>::template type<Dim, Real>;
   template <class Real>
-  using sediment_pressure = typename option_value_t<sediment_pressure_key,
-                                                    real_policy_family<closures::no_sediment_pressure>,
-                                                    Options...>::template type<Real>;
+  using sediment_pressure = typename option_value_t<
+      sediment_pressure_key, real_policy_family<closures::no_sediment_pressure>, Options...>::template type<Real>;
   template <int Dim, class Real>
   using turbulence = typename option_value_t<turbulence_key, policy_family<closures::no_turbulence>,
                                              Options...>::template type<Dim, Real>;
@@ -102,9 +101,10 @@ struct two_phase {
   // Each choice meets its family's concept (core/closure_concepts.hpp), in both precisions.
   static_assert(check_viscosity<viscosity<2, float>, 2, float>() && check_viscosity<viscosity<3, double>, 3, double>(),
                 "twophase_sph: tps::viscosity<V> needs a viscosity closure family V<Dim, Real> (see above)");
-  static_assert(check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
-                    check_density_diffusion<density_diffusion<3, double>, 3, double>(),
-                "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
+  static_assert(
+      check_density_diffusion<density_diffusion<2, float>, 2, float>() &&
+          check_density_diffusion<density_diffusion<3, double>, 3, double>(),
+      "twophase_sph: tps::density_diffusion<D> needs a density-diffusion closure family D<Dim, Real> (see above)");
   static_assert(check_drag<drag<float>, float>() && check_drag<drag<double>, double>(),
                 "twophase_sph: tps::drag<D> needs a drag closure family D<Real> (see above)");
   static_assert(check_sediment_flux<sediment_flux<2, float>, float, drag<float>>() &&
@@ -125,16 +125,14 @@ struct two_phase {
   /// True when the stress pass (velocity gradients, p_s, ν_s, ν_t) must run.
   static constexpr bool has_stress_pass = sediment_pressure<float>::enabled || turbulence<2, float>::enabled;
 
-  using base_fields = field_list<fields::position, fields::velocity, fields::density, fields::pressure, fields::mass,
-                                 fields::kind, fields::id, fields::position_start, fields::velocity_start,
-                                 fields::density_start, fields::acceleration, fields::density_rate,
-                                 fields::sediment_volume, fields::sediment_fraction, fields::sediment_velocity,
-                                 fields::sediment_volume_start, fields::sediment_velocity_start,
-                                 fields::sediment_volume_rate, fields::sediment_acceleration>;
-  using stress_fields = std::conditional_t<has_stress_pass,
-                                           field_list<fields::sediment_pressure, fields::sediment_viscosity,
-                                                      fields::max_viscosity>,
-                                           field_list<>>;
+  using base_fields = field_list<
+      fields::position, fields::velocity, fields::density, fields::pressure, fields::mass, fields::kind, fields::id,
+      fields::position_start, fields::velocity_start, fields::density_start, fields::acceleration, fields::density_rate,
+      fields::sediment_volume, fields::sediment_fraction, fields::sediment_velocity, fields::sediment_volume_start,
+      fields::sediment_velocity_start, fields::sediment_volume_rate, fields::sediment_acceleration>;
+  using stress_fields = std::conditional_t<
+      has_stress_pass, field_list<fields::sediment_pressure, fields::sediment_viscosity, fields::max_viscosity>,
+      field_list<>>;
   /// Every field a two-phase simulation stores (and nothing else).
   using field_types = merge_fields_t<
       merge_fields_t<base_fields, stress_fields>,

@@ -73,23 +73,30 @@ inline void check_fraction(double alpha) {
   if (!(alpha >= 0.0 && alpha < 1.0)) throw std::invalid_argument("settling_characteristics: alpha must be in [0, 1)");
 }
 inline void check_tau(double tau) {
-  if (!(tau >= 0.0 && std::isfinite(tau))) throw std::domain_error("settling_characteristics: tau must be finite and >= 0");
+  if (!(tau >= 0.0 && std::isfinite(tau)))
+    throw std::domain_error("settling_characteristics: tau must be finite and >= 0");
 }
 
 /// λ and λ' without argument checks (α in [0, 1), m > 0).
 inline double speed(settling_form f, double a, double m) {
   switch (f) {
-    case settling_form::A: return -std::pow(1.0 - a, m);
-    case settling_form::B: return -std::pow(1.0 - a, m - 1.0) * (1.0 - (m + 1.0) * a);
-    case settling_form::C: return -std::pow(1.0 - a, m) * (1.0 - (m + 2.0) * a);
+    case settling_form::A:
+      return -std::pow(1.0 - a, m);
+    case settling_form::B:
+      return -std::pow(1.0 - a, m - 1.0) * (1.0 - (m + 1.0) * a);
+    case settling_form::C:
+      return -std::pow(1.0 - a, m) * (1.0 - (m + 2.0) * a);
   }
   return 0.0;  // unreachable
 }
 inline double speed_derivative(settling_form f, double a, double m) {
   switch (f) {
-    case settling_form::A: return m * std::pow(1.0 - a, m - 1.0);
-    case settling_form::B: return m * std::pow(1.0 - a, m - 2.0) * (2.0 - (m + 1.0) * a);
-    case settling_form::C: return (m + 1.0) * std::pow(1.0 - a, m - 1.0) * (2.0 - (m + 2.0) * a);
+    case settling_form::A:
+      return m * std::pow(1.0 - a, m - 1.0);
+    case settling_form::B:
+      return m * std::pow(1.0 - a, m - 2.0) * (2.0 - (m + 1.0) * a);
+    case settling_form::C:
+      return (m + 1.0) * std::pow(1.0 - a, m - 1.0) * (2.0 - (m + 2.0) * a);
   }
   return 0.0;  // unreachable
 }
@@ -181,8 +188,7 @@ inline double breaking_time(settling_form form, double A, double m = settling_de
 /// Requires 0 ≤ A < 1, m > 0 (std::invalid_argument), and 0 ≤ τ < min(τ_b, 1/4): the profile is
 /// smooth and no sediment has reached the bed ζ = 0 (std::domain_error otherwise). τ_b is
 /// memoised per thread for the last (form, A, m), so sampling a profile costs one τ_b evaluation.
-inline double settling_fraction(settling_form form, double zeta, double tau, double A,
-                                double m = settling_default_m) {
+inline double settling_fraction(settling_form form, double zeta, double tau, double A, double m = settling_default_m) {
   using namespace settling_detail;
   check_amplitude(A);
   check_m(m);

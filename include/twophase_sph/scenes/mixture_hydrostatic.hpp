@@ -12,9 +12,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <utility>
 #include <vector>
@@ -80,16 +80,14 @@ std::vector<Real> mixture_hydrostatic_pressure(const scene<Dim, Real>& s, double
     auto it = std::as_const(columns).find(column_of(s.position[i]));
     if (it == columns.cend()) it = nearest_column(column_of(s.position[i]));  // a side wall
     const std::vector<sample>& column = it->second;
-    p[i] = Real(mixture_column_pressure<Real>(double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0, rho_s,
-                                              [&column](Real z) {
-                                                auto above = std::lower_bound(column.begin(), column.end(),
-                                                                              sample(z, Real(-1)));
-                                                if (above == column.end()) return column.back().second;
-                                                if (above == column.begin()) return above->second;
-                                                const auto below = above - 1;
-                                                return z - below->first < above->first - z ? below->second
-                                                                                            : above->second;
-                                              }));
+    p[i] = Real(mixture_column_pressure<Real>(
+        double(s.position[i][Dim - 1]), double(s.surface_level), g, rho_f0, rho_s, [&column](Real z) {
+          auto above = std::lower_bound(column.begin(), column.end(), sample(z, Real(-1)));
+          if (above == column.end()) return column.back().second;
+          if (above == column.begin()) return above->second;
+          const auto below = above - 1;
+          return z - below->first < above->first - z ? below->second : above->second;
+        }));
   }
   return p;
 }

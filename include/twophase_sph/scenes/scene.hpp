@@ -147,7 +147,8 @@ struct scene {
     if (position.empty()) throw std::invalid_argument("twophase_sph: the scene has no particles");
     if (velocity.size() != position.size() || kind.size() != position.size())
       throw std::invalid_argument("twophase_sph: scene arrays position/velocity/kind differ in length");
-    if (count(fields::particle_kind::fluid) == 0) throw std::invalid_argument("twophase_sph: the scene has no fluid particles");
+    if (count(fields::particle_kind::fluid) == 0)
+      throw std::invalid_argument("twophase_sph: the scene has no fluid particles");
     if (!sediment_fraction.empty() && sediment_fraction.size() != position.size())
       throw std::invalid_argument("twophase_sph: scene sediment_fraction must be empty or hold one value per particle");
     if (!pressure.empty() && pressure.size() != position.size())

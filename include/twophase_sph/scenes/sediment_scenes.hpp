@@ -53,16 +53,19 @@ inline double settling_bump(double z, double alpha0, double z0 = 0.1, double len
 }
 
 struct settling_column_geometry {
-  double alpha0 = 0.2;       ///< peak sediment fraction of the bump
-  double height = 0.5;       ///< water depth (free surface) (m)
-  double dx = 0.01;          ///< lattice spacing (m)
-  int width_cells = 10;      ///< periodic width in lattice spacings (≥ 8 for h/dx ≤ 1.5)
+  double alpha0 = 0.2;   ///< peak sediment fraction of the bump
+  double height = 0.5;   ///< water depth (free surface) (m)
+  double dx = 0.01;      ///< lattice spacing (m)
+  int width_cells = 10;  ///< periodic width in lattice spacings (≥ 8 for h/dx ≤ 1.5)
   int wall_layers = 3;
   double rho_f0 = 1000, rho_s = 2650, gravity = 9.81;
   void validate() const {
-    if (!(alpha0 >= 0 && alpha0 < 0.6)) throw std::invalid_argument("twophase_sph: settling column alpha0 must be in [0, 0.6)");
-    if (!(dx > 0 && height / dx >= 10)) throw std::invalid_argument("twophase_sph: settling column needs dx > 0 and height >= 10 dx");
-    if (width_cells < 8) throw std::invalid_argument("twophase_sph: settling column width_cells must be >= 8 (3 kernel supports)");
+    if (!(alpha0 >= 0 && alpha0 < 0.6))
+      throw std::invalid_argument("twophase_sph: settling column alpha0 must be in [0, 0.6)");
+    if (!(dx > 0 && height / dx >= 10))
+      throw std::invalid_argument("twophase_sph: settling column needs dx > 0 and height >= 10 dx");
+    if (width_cells < 8)
+      throw std::invalid_argument("twophase_sph: settling column width_cells must be >= 8 (3 kernel supports)");
   }
 };
 
@@ -82,15 +85,16 @@ scene<2, Real> settling_column_2d(const settling_column_geometry& c) {
   s.box.hi = vec<2, Real>(w, Real(c.height * 1.5));
   s.box.periodic[0] = true;
   const double a0 = c.alpha0;
-  set_sediment<2, Real>(s, [a0](const vec<2, Real>& x) { return settling_bump(double(x[1]), a0); }, c.rho_f0, c.rho_s);
+  set_sediment<2, Real>(
+      s, [a0](const vec<2, Real>& x) { return settling_bump(double(x[1]), a0); }, c.rho_f0, c.rho_s);
   return s;
 }
 
 /// Still water filling a tank (tank_geometry: water_length = tank_length), α_s linear in z from
 /// alpha_bottom (z = 0) to alpha_top (z = water_height); equal values give a uniform field.
 template <int Dim, class Real>
-scene<Dim, Real> still_water_with_sediment(tank_geometry<Real> g, double alpha_bottom, double alpha_top,
-                                           double rho_f0, double rho_s) {
+scene<Dim, Real> still_water_with_sediment(tank_geometry<Real> g, double alpha_bottom, double alpha_top, double rho_f0,
+                                           double rho_s) {
   if (!(alpha_bottom >= 0 && alpha_bottom < 0.6 && alpha_top >= 0 && alpha_top < 0.6))
     throw std::invalid_argument("twophase_sph: still water sediment fractions must be in [0, 0.6)");
   g.water_length = g.tank_length;
@@ -105,8 +109,8 @@ scene<Dim, Real> still_water_with_sediment(tank_geometry<Real> g, double alpha_b
 struct sand_dump_geometry {
   double tank_length = 0.6, water_depth = 0.4, tank_height = 0.5;
   double block_width = 0.06, block_height = 0.06;  ///< block of mixture, centred in x
-  double block_top = 0.38;                           ///< top of the block (just under the surface)
-  double alpha0 = 0.4;                               ///< sediment fraction in the block
+  double block_top = 0.38;                         ///< top of the block (just under the surface)
+  double alpha0 = 0.4;                             ///< sediment fraction in the block
   double dx = 0.005;
   int wall_layers = 3;
   double rho_f0 = 1000, rho_s = 2650, gravity = 9.81;
@@ -115,7 +119,8 @@ struct sand_dump_geometry {
       throw std::invalid_argument("twophase_sph: sand dump needs dx > 0 and a block at least 4 dx wide and high");
     if (!(block_top <= water_depth && block_top - block_height > 0 && block_width < tank_length))
       throw std::invalid_argument("twophase_sph: the sand block must lie inside the water");
-    if (!(alpha0 > 0 && alpha0 < 0.6)) throw std::invalid_argument("twophase_sph: sand dump alpha0 must be in (0, 0.6)");
+    if (!(alpha0 > 0 && alpha0 < 0.6))
+      throw std::invalid_argument("twophase_sph: sand dump alpha0 must be in (0, 0.6)");
   }
 };
 
@@ -132,10 +137,7 @@ scene<2, Real> sand_dump_2d(const sand_dump_geometry& d) {
   const double x0 = 0.5 * (d.tank_length - d.block_width), x1 = x0 + d.block_width;
   const double z1 = d.block_top, z0 = z1 - d.block_height;
   set_sediment<2, Real>(
-      s,
-      [=](const vec<2, Real>& x) {
-        return (x[0] >= x0 && x[0] < x1 && x[1] >= z0 && x[1] < z1) ? d.alpha0 : 0.0;
-      },
+      s, [=](const vec<2, Real>& x) { return (x[0] >= x0 && x[0] < x1 && x[1] >= z0 && x[1] < z1) ? d.alpha0 : 0.0; },
       d.rho_f0, d.rho_s);
   return s;
 }
@@ -152,7 +154,8 @@ struct sedimentation_column_geometry {
   int wall_layers = 3;
   double rho_f0 = 950, rho_s = 1050, gravity = 9.81;  ///< the experiment's fluid and particles
   void validate() const {
-    if (!(dx > 0 && height / dx >= 20)) throw std::invalid_argument("twophase_sph: sedimentation column needs height >= 20 dx");
+    if (!(dx > 0 && height / dx >= 20))
+      throw std::invalid_argument("twophase_sph: sedimentation column needs height >= 20 dx");
     if (width_cells < 8) throw std::invalid_argument("twophase_sph: sedimentation column width_cells must be >= 8");
   }
 };
@@ -172,7 +175,8 @@ scene<2, Real> sedimentation_column_2d(const sedimentation_column_geometry& c) {
   s.box.lo = vec<2, Real>(0, Real(-(c.wall_layers + 1) * c.dx));
   s.box.hi = vec<2, Real>(w, Real(c.height * 1.5));
   s.box.periodic[0] = true;
-  set_sediment<2, Real>(s, [](const vec<2, Real>& x) { return pham_van_bang_profile(double(x[1])); }, c.rho_f0, c.rho_s);
+  set_sediment<2, Real>(
+      s, [](const vec<2, Real>& x) { return pham_van_bang_profile(double(x[1])); }, c.rho_f0, c.rho_s);
   return s;
 }
 

@@ -25,7 +25,8 @@ struct tank_geometry {
     if (!(water_length > 0 && water_height > 0 && water_length <= tank_length && water_height <= tank_height))
       throw std::invalid_argument("twophase_sph: the water column must be non-empty and fit inside the tank");
     if (wall_layers < 1 || wall_layers > 8) throw std::invalid_argument("twophase_sph: wall_layers must be in [1, 8]");
-    if (water_height / dx < 4) throw std::invalid_argument("twophase_sph: the water column needs at least 4 particles over its height");
+    if (water_height / dx < 4)
+      throw std::invalid_argument("twophase_sph: the water column needs at least 4 particles over its height");
   }
 };
 
@@ -71,7 +72,8 @@ scene<3, Real> spheric_test2(Real dx, int layers = 3) {
   s.gravity = vec<3, Real>(0, 0, -g.gravity);
   s.surface_level = g.water_height;
   const vec<3, Real> lo = vec<3, Real>::Zero(), tank(g.tank_length, g.tank_width, g.tank_height);
-  s.add_box(vec<3, Real>(Real(1.992), 0, 0), vec<3, Real>(Real(3.22), Real(1.0), Real(0.55)), fields::particle_kind::fluid);
+  s.add_box(vec<3, Real>(Real(1.992), 0, 0), vec<3, Real>(Real(3.22), Real(1.0), Real(0.55)),
+            fields::particle_kind::fluid);
   s.add_box(vec<3, Real>(Real(0.6635), Real(0.2985), 0), vec<3, Real>(Real(0.8245), Real(0.7015), Real(0.161)),
             fields::particle_kind::wall);
   s.add_walls(lo, tank, layers, true);
@@ -92,7 +94,8 @@ scene<3, Real> spheric_test2(Real dx, int layers = 3) {
 /// corner at (0.9, 0.24, 0); walls `layers` thick (one in DualSPHysics' case).
 template <class Real>
 scene<3, Real> dualsphysics_dam_break(Real dp, int layers = 1) {
-  if (!(dp > 0 && dp < Real(0.05))) throw std::invalid_argument("twophase_sph: dualsphysics_dam_break needs 0 < dp < 0.05 m");
+  if (!(dp > 0 && dp < Real(0.05)))
+    throw std::invalid_argument("twophase_sph: dualsphysics_dam_break needs 0 < dp < 0.05 m");
   scene<3, Real> s;
   s.dx = dp;
   s.gravity = vec<3, Real>(0, 0, Real(-9.81));

@@ -12,7 +12,8 @@ namespace test_hindered_settling {  // a test group compiles its sources as one 
 namespace c = twophase_sph::closures;
 
 TEST_CASE("hindered drag gives the hindered terminal slip", "[closures][drag]") {
-  const c::hindered_settling_drag<double> drag({.omega_s = 0.0193}, c::two_phase_context<double>{{0.01}, 2650, 1000, 9.81});
+  const c::hindered_settling_drag<double> drag({.omega_s = 0.0193},
+                                               c::two_phase_context<double>{{0.01}, 2650, 1000, 9.81});
   const double buoyant = (drag.rho_s - drag.rho_f) * drag.g;
   CHECK_THAT(drag.gamma(0.0), tps_test::WithinRel(buoyant / drag.prm.omega_s, 1e-14));
   for (double a = 0.01; a < 0.6; a += 0.02) {

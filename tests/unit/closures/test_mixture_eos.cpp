@@ -16,7 +16,8 @@ TEST_CASE("mixture EOS reduces to Tait without sediment and is continuous", "[cl
   constexpr double kRel = 1e-12;
   const c::mixture_tait<double> mix({1000, 30, 7});
   const c::tait<double> tait({1000, 30, 7});
-  for (double rho = 990; rho <= 1010; rho += 0.5) CHECK_THAT(mix.pressure(rho, 0), tps_test::WithinRel(tait.pressure(rho), kRel));
+  for (double rho = 990; rho <= 1010; rho += 0.5)
+    CHECK_THAT(mix.pressure(rho, 0), tps_test::WithinRel(tait.pressure(rho), kRel));
   for (double a = 0; a <= 0.6; a += 0.05) CHECK(std::abs(mix.pressure((1 - a) * 1000, a)) < 1e-9);
   // continuity: small changes of either argument change p little (Lipschitz bound from dp/dρ ≈ c0²)
   for (double a = 0.05; a <= 0.55; a += 0.1) {
@@ -29,7 +30,8 @@ TEST_CASE("mixture EOS reduces to Tait without sediment and is continuous", "[cl
   // difference O(ε): tolerance 10 ε at ε = 1e-3)
   const double eps = 1e-3;
   for (double a = 0.1; a <= 0.6; a += 0.1)
-    CHECK_THAT(mix.pressure((1 - a) * 1000 * (1 + eps), a), tps_test::WithinRel(tait.pressure(1000 * (1 + eps)), 10 * eps));
+    CHECK_THAT(mix.pressure((1 - a) * 1000 * (1 + eps), a),
+               tps_test::WithinRel(tait.pressure(1000 * (1 + eps)), 10 * eps));
 }
 
 }  // namespace test_mixture_eos

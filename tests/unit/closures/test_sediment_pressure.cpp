@@ -30,7 +30,7 @@ TEST_CASE("contact pressure: zero below onset, continuous, increasing", "[closur
   double last = 0;
   for (double a = p.prm.alpha_low + step; a < 0.7; a += step) {
     const double v = p.pressure(a, 0.0);
-    CHECK(v >= last);                                       // increasing
+    CHECK(v >= last);                                         // increasing
     CHECK(v - last <= step * slope(a) * (1 + 1e-9) + 1e-12);  // continuous
     last = v;
   }

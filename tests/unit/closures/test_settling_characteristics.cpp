@@ -51,9 +51,12 @@ int form_index(settling_form f) { return f == settling_form::A ? 0 : (f == settl
 // B: −α(1−α)^m, C: −α(1−α)^(m+1) (as in the reference's make_law).
 double flux(settling_form f, double a, double m) {
   switch (f) {
-    case settling_form::A: return -(1.0 - std::pow(1.0 - a, m + 1.0)) / (m + 1.0);
-    case settling_form::B: return -a * std::pow(1.0 - a, m);
-    case settling_form::C: return -a * std::pow(1.0 - a, m + 1.0);
+    case settling_form::A:
+      return -(1.0 - std::pow(1.0 - a, m + 1.0)) / (m + 1.0);
+    case settling_form::B:
+      return -a * std::pow(1.0 - a, m);
+    case settling_form::C:
+      return -a * std::pow(1.0 - a, m + 1.0);
   }
   return 0.0;
 }
@@ -63,8 +66,8 @@ template <class F>
 double gauss_legendre(F&& f, double a, double b, int panels) {
   static constexpr double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
                                   0.9061798459386640};
-  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                  0.2369268850561891, 0.2369268850561891};
+  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+                                  0.2369268850561891};
   const double h = (b - a) / panels;
   double sum = 0.0;
   for (int p = 0; p < panels; ++p) {
@@ -111,7 +114,8 @@ TEST_CASE("breaking times match the Python reference", "[closures][settling][ref
                               {0.4552, 0.2461, 0.1955}};
   for (int i = 0; i < 7; ++i)
     for (const settling_form f : kForms) {
-      INFO("A = " << amp[i] << ", form " << "ABC"[form_index(f)]);
+      INFO("A = " << amp[i] << ", form "
+                  << "ABC"[form_index(f)]);
       CHECK_THAT(st::breaking_time(f, amp[i]), tps_test::WithinAbs(tau_b[i][form_index(f)], kFourDecimalTol));
     }
   CHECK(st::breaking_time(settling_form::C, 0.0) == std::numeric_limits<double>::infinity());
@@ -137,7 +141,8 @@ TEST_CASE("peak positions match the Python reference", "[closures][settling][ref
   for (const row& r : rows)
     for (int k = 0; k < 5; ++k) {
       if (std::isnan(r.zeta[k])) continue;
-      INFO("A = " << r.A << ", form " << "ABC"[form_index(r.f)] << ", tau = " << taus[k]);
+      INFO("A = " << r.A << ", form "
+                  << "ABC"[form_index(r.f)] << ", tau = " << taus[k]);
       CHECK_THAT(st::peak_position(r.f, taus[k], r.A), tps_test::WithinAbs(r.zeta[k], kFourDecimalTol));
       // The smooth profile takes its maximum A there (τ < 1/4 and before breaking).
       if (taus[k] < 0.25)
@@ -178,7 +183,8 @@ TEST_CASE("smooth profiles match the Python reference", "[closures][settling][re
   for (const profile& p : profiles)
     for (int k = 0; k < 22; ++k) {
       const double zeta = 0.05 + 0.05 * k;
-      INFO("A = " << p.A << ", form " << "ABC"[form_index(p.f)] << ", zeta = " << zeta);
+      INFO("A = " << p.A << ", form "
+                  << "ABC"[form_index(p.f)] << ", zeta = " << zeta);
       CHECK_THAT(st::settling_fraction(p.f, zeta, 0.2, p.A), tps_test::WithinAbs(p.alpha[k], kSixDecimalTol));
     }
 }
@@ -187,11 +193,14 @@ TEST_CASE("profile is carried along characteristics and stays on its support", "
   // α_τ + λ(α) α_ζ = 0 by central differences, on a grid inside the bump, for A = 0.2, τ = 0.15.
   const double A = 0.2, tau = 0.15, h = 1e-5;
   for (const settling_form f : kForms) {
-    INFO("form " << "ABC"[form_index(f)]);
+    INFO("form "
+         << "ABC"[form_index(f)]);
     for (double zeta = 0.12; zeta < 1.08; zeta += 0.03) {
       const double a = st::settling_fraction(f, zeta, tau, A);
-      const double a_tau = (st::settling_fraction(f, zeta, tau + h, A) - st::settling_fraction(f, zeta, tau - h, A)) / (2 * h);
-      const double a_zeta = (st::settling_fraction(f, zeta + h, tau, A) - st::settling_fraction(f, zeta - h, tau, A)) / (2 * h);
+      const double a_tau = (st::settling_fraction(f, zeta, tau + h, A) - st::settling_fraction(f, zeta, tau - h, A)) /
+                           (2 * h);
+      const double a_zeta = (st::settling_fraction(f, zeta + h, tau, A) - st::settling_fraction(f, zeta - h, tau, A)) /
+                            (2 * h);
       CHECK_THAT(a_tau + st::settling_speed(f, a) * a_zeta, tps_test::WithinAbs(0.0, kFiniteDifferenceTol));
     }
     // Support [1/4 − τ, 5/4 − τ]: α = 0 outside, > 0 inside ([out] prints [0.1503, 1.1497] at
@@ -213,7 +222,8 @@ TEST_CASE("sediment mass is conserved before the bump reaches the bed", "[closur
   const double A = 0.2;
   for (const settling_form f : kForms)
     for (const double tau : {0.1, 0.2}) {
-      INFO("form " << "ABC"[form_index(f)] << ", tau = " << tau);
+      INFO("form "
+           << "ABC"[form_index(f)] << ", tau = " << tau);
       const auto alpha = [&](double zeta) { return st::settling_fraction(f, zeta, tau, A); };
       const double lo = 0.25 - tau, hi = 1.25 - tau;
       const double inside = gauss_legendre(alpha, lo, hi, 400);

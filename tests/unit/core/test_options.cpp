@@ -35,7 +35,8 @@ TEST_CASE("named options are picked in any order", "[core][options]") {
 TEST_CASE("option machinery", "[core][options]") {
   STATIC_REQUIRE(tps::is_option_v<tps::kernel<k::wendland_c4>>);
   STATIC_REQUIRE_FALSE(tps::is_option_v<int>);
-  STATIC_REQUIRE(tps::count_option_v<tps::kernel_key, tps::kernel<k::wendland_c4>, tps::cell_order<nb::linear_order>> == 1);
+  STATIC_REQUIRE(tps::count_option_v<tps::kernel_key, tps::kernel<k::wendland_c4>, tps::cell_order<nb::linear_order>> ==
+                 1);
   STATIC_REQUIRE(std::is_same_v<tps::option_value_t<tps::cell_order_key, void>, void>);
   STATIC_REQUIRE(tps::check_options<tps::option_keys<tps::kernel_key>, tps::kernel<k::wendland_c4>>());
 }

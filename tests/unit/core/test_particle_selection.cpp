@@ -22,7 +22,8 @@ struct count_visit {
   int* visits;
   TWOPHASE_SPH_HOST_DEVICE void operator()(int i) const { visits[i] += 1; }
 };
-thrust::host_vector<int> visits_of(const tps::particle_selection& s, thrust::device_vector<std::uint32_t>* list, int n) {
+thrust::host_vector<int> visits_of(const tps::particle_selection& s, thrust::device_vector<std::uint32_t>* list,
+                                   int n) {
   thrust::device_vector<int> visits(std::size_t(n), 0);
   tps::particle_selection sel = s;
   if (list) sel.index = thrust::raw_pointer_cast(list->data());

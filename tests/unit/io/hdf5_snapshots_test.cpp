@@ -223,7 +223,8 @@ TEST_CASE("hdf5_file and read_checkpoint: missing and non-HDF5 files throw with 
   for (const fs::path& p : {missing, text}) {
     CHECK_THROWS_AS(io::hdf5_file(p, io::hdf5_file::mode::read_only), std::runtime_error);
     CHECK_THROWS_AS(io::read_checkpoint(p), std::runtime_error);
-    CHECK(message_of([&] { (void)io::hdf5_file(p, io::hdf5_file::mode::read_only); }).find(p.string()) != std::string::npos);
+    CHECK(message_of([&] { (void)io::hdf5_file(p, io::hdf5_file::mode::read_only); }).find(p.string()) !=
+          std::string::npos);
     CHECK(message_of([&] { (void)io::read_checkpoint(p); }).find(p.string()) != std::string::npos);
   }
   CHECK(message_of([&] { (void)io::read_checkpoint(missing); }).find("does not exist") != std::string::npos);
@@ -258,8 +259,10 @@ TEST_CASE("snapshot_series: 2D series with padded positions, four field types an
   CHECK(count(x, "<Time Value=\"0.1\"/>") == 1);
   CHECK(count(x, "<Time Value=\"0.30000000000000004\"/>") == 1);
   CHECK(count(x, ">run_000001.h5:/position</DataItem>") == 1);
-  CHECK(count(x, "Dimensions=\"7\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">run_000001.h5:/connectivity<") == 1);
-  CHECK(count(x, "Dimensions=\"7 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run_000001.h5:/velocity<") == 1);
+  CHECK(count(x, "Dimensions=\"7\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">run_000001.h5:/connectivity<") ==
+        1);
+  CHECK(count(x, "Dimensions=\"7 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">run_000001.h5:/velocity<") ==
+        1);
   CHECK(count(x, "Dimensions=\"6\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">run_000002.h5:/pressure<") == 1);
   CHECK(count(x, "NumberType=\"UChar\" Precision=\"1\" Format=\"HDF\">run_000000.h5:/kind<") == 1);
   CHECK(count(x, "NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">run_000000.h5:/id<") == 1);
@@ -285,8 +288,9 @@ TEST_CASE("snapshot_series: 2D series with padded positions, four field types an
     CHECK_THROWS_AS(s.write(0, 0, 2, 2, p, {io::snapshot_field::scalar("a/b", p)}), std::invalid_argument);
     CHECK_THROWS_AS(s.write(0, 0, 2, 2, p, {io::snapshot_field::vector("position", p, 2)}), std::invalid_argument);
     CHECK_THROWS_AS(s.write(0, 0, 4, 2, p, {io::snapshot_field::scalar("connectivity", p)}), std::invalid_argument);
-    CHECK_THROWS_AS(s.write(0, 0, 2, 2, p, {io::snapshot_field::vector("v", p, 2), io::snapshot_field::vector("v", p, 2)}),
-                    std::invalid_argument);
+    CHECK_THROWS_AS(
+        s.write(0, 0, 2, 2, p, {io::snapshot_field::vector("v", p, 2), io::snapshot_field::vector("v", p, 2)}),
+        std::invalid_argument);
     CHECK_THROWS_AS(io::snapshot_series(dir.path, "a<b"), std::invalid_argument);
     s.write(1.0, 0, 2, 2, p);
     CHECK_THROWS_AS(s.write(1.0, 1, 2, 2, p), std::invalid_argument);  // times must increase
@@ -302,8 +306,10 @@ TEST_CASE("snapshot_series: units and run attributes describe every file", "[io]
   const std::vector<std::uint8_t> kind = {0, 1};
   io::snapshot_series s(tmp.path, "run");
   s.set_run_attributes({{"option.dx", "0.01"}, {"physics", "single_phase<>"}, {"twophase_sph_version", "0.1.0"}});
-  s.write(0.0, 0, 2, 2, p, {io::snapshot_field::scalar("pressure", pressure, "Pa"), io::snapshot_field::scalar("kind", kind)});
-  s.write(0.5, 7, 2, 2, p, {io::snapshot_field::scalar("pressure", pressure, "Pa"), io::snapshot_field::scalar("kind", kind)});
+  s.write(0.0, 0, 2, 2, p,
+          {io::snapshot_field::scalar("pressure", pressure, "Pa"), io::snapshot_field::scalar("kind", kind)});
+  s.write(0.5, 7, 2, 2, p,
+          {io::snapshot_field::scalar("pressure", pressure, "Pa"), io::snapshot_field::scalar("kind", kind)});
   for (const auto& e : s.entries()) {
     const io::hdf5_file h5(tmp.path / e.file, io::hdf5_file::mode::read_only);
     CHECK(h5.get_dataset_attribute("position", "units") == "m");
@@ -370,7 +376,8 @@ TEST_CASE("snapshot_series: resume appends, truncate starts over, discard_after 
   }
   SECTION("an unreadable snapshot file makes resume fail, naming it") {
     std::ofstream(dir.path / "run_000004.h5") << "not HDF5";
-    const std::string m = message_of([&] { io::snapshot_series(dir.path, "run", io::snapshot_series::open_mode::resume); });
+    const std::string m = message_of(
+        [&] { io::snapshot_series(dir.path, "run", io::snapshot_series::open_mode::resume); });
     CHECK(m.find((dir.path / "run_000004.h5").string()) != std::string::npos);
   }
   SECTION("an empty snapshot (no particles) is written and resumed") {

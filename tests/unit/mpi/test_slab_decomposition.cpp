@@ -70,8 +70,8 @@ TEST_CASE("distance to a slab takes the nearer image across a periodic face", "[
 }
 
 TEST_CASE("a split refuses more ranks than columns and a bad axis", "[unit][mpi]") {
-  CHECK(message_of([] { split::uniform(box(0.3, 0.1), 0.099, 0, 4); })
-            .find("cannot split axis 0 of 3 cell columns") != std::string::npos);
+  CHECK(message_of([] { split::uniform(box(0.3, 0.1), 0.099, 0, 4); }).find("cannot split axis 0 of 3 cell columns") !=
+        std::string::npos);
   CHECK(message_of([] { split::uniform(box(1.0, 0.1), 0.1, 2, 2); }).find("decomposition axis 2") != std::string::npos);
   CHECK(message_of([] { split::uniform(box(1.0, 0.1), 0.1, 0, 0); }).find("at least 1") != std::string::npos);
 }

@@ -72,10 +72,11 @@ struct sequence_digest {
   TWOPHASE_SPH_HOST_DEVICE void operator()(int a) const {
     double h = 0;
     int c = 0;
-    cells.template for_each_neighbour_batched<Batch>(cells.position(a), [&](int b, const tps::vec<Dim, Real>& r, Real r2) {
-      h = h * 1.000001 + double(b) + 1e-3 * double(r[0]) + 1e-4 * double(r2);
-      ++c;
-    });
+    cells.template for_each_neighbour_batched<Batch>(
+        cells.position(a), [&](int b, const tps::vec<Dim, Real>& r, Real r2) {
+          h = h * 1.000001 + double(b) + 1e-3 * double(r[0]) + 1e-4 * double(r2);
+          ++c;
+        });
     digest[a] = h;
     count[a] = c;
   }
@@ -180,10 +181,18 @@ void check_pairs(cloud kind, std::array<bool, 3> periodic, int n, unsigned seed,
     for (int d = 0; d < Dim; ++d) {
       double v = 0;
       switch (kind) {
-        case cloud::uniform: v = -0.5 + u(rng); break;
-        case cloud::clustered: v = std::clamp(double(centres[i % 4][d]) + g(rng), -0.5, 0.5); break;
-        case cloud::faces: v = -0.5 + 0.0625 * std::floor(u(rng) * 17); break;  // faces, midpoints, duplicates
-        case cloud::half_empty: v = d == 0 ? -0.5 + 0.3 * u(rng) : -0.5 + u(rng); break;
+        case cloud::uniform:
+          v = -0.5 + u(rng);
+          break;
+        case cloud::clustered:
+          v = std::clamp(double(centres[i % 4][d]) + g(rng), -0.5, 0.5);
+          break;
+        case cloud::faces:
+          v = -0.5 + 0.0625 * std::floor(u(rng) * 17);
+          break;  // faces, midpoints, duplicates
+        case cloud::half_empty:
+          v = d == 0 ? -0.5 + 0.3 * u(rng) : -0.5 + u(rng);
+          break;
       }
       if (periodic[d] && kind == cloud::uniform && i % 7 == 0) v += (i % 2 ? 1.0 : -1.0);  // outside: must wrap
       host.template component<tps::fields::position>(d)[i] = Real(v);
@@ -199,10 +208,10 @@ void check_pairs(cloud kind, std::array<bool, 3> periodic, int n, unsigned seed,
 
   thrust::device_vector<int> count(n), index(std::size_t(n) * kMaxNeighbours);
   thrust::device_vector<Real> r_ab(std::size_t(n) * kMaxNeighbours * Dim);
-  thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                   collect_neighbours<Dim, Real>{view, thrust::raw_pointer_cast(count.data()),
-                                                 thrust::raw_pointer_cast(index.data()),
-                                                 thrust::raw_pointer_cast(r_ab.data())});
+  thrust::for_each(
+      thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+      collect_neighbours<Dim, Real>{view, thrust::raw_pointer_cast(count.data()),
+                                    thrust::raw_pointer_cast(index.data()), thrust::raw_pointer_cast(r_ab.data())});
   tps::check_device("collect_neighbours");
 
   const tps::particle_set<Dim, Real, test_fields, tps::memory::host> sorted(particles);
@@ -236,10 +245,10 @@ void check_pairs(cloud kind, std::array<bool, 3> periodic, int n, unsigned seed,
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("cell list pairs equal brute force", "[neighbours][cell_list]",
-                   (cfg<2, double, nb::morton_order>), (cfg<2, double, nb::linear_order>),
-                   (cfg<3, double, nb::morton_order>), (cfg<3, double, nb::linear_order>),
-                   (cfg<2, float, nb::morton_order>), (cfg<3, float, nb::linear_order>)) {
+TEMPLATE_TEST_CASE("cell list pairs equal brute force", "[neighbours][cell_list]", (cfg<2, double, nb::morton_order>),
+                   (cfg<2, double, nb::linear_order>), (cfg<3, double, nb::morton_order>),
+                   (cfg<3, double, nb::linear_order>), (cfg<2, float, nb::morton_order>),
+                   (cfg<3, float, nb::linear_order>)) {
   constexpr int D = TestType::dim;
   using R = typename TestType::real;
   using O = typename TestType::order;
@@ -326,44 +335,46 @@ TEMPLATE_TEST_CASE("trimmed, merged rows visit the neighbours cell by cell, in o
   using R = typename TestType::real;
   const int n = D == 2 ? 900 : 1500;
   for (int reach = 1; reach <= 2; ++reach)
-  for (bool periodic_x : {false, true}) {
-    INFO("periodic x " << periodic_x << ", cells per support " << reach);
-    nb::domain<D, R> box;
-    for (int d = 0; d < D; ++d) {
-      box.lo[d] = R(-0.5);
-      box.hi[d] = R(0.5);
-      box.periodic[d] = periodic_x && d == 0;
-    }
-    std::mt19937 rng(17);
-    std::uniform_real_distribution<double> u(-0.5, 0.5);
-    tps::particle_set<D, R, test_fields, tps::memory::host> host(n);
-    for (int i = 0; i < n; ++i)
+    for (bool periodic_x : {false, true}) {
+      INFO("periodic x " << periodic_x << ", cells per support " << reach);
+      nb::domain<D, R> box;
       for (int d = 0; d < D; ++d) {
-        double v = u(rng);
-        if (d == 1 && i % 3 == 0) v = -0.5 + 0.1 * (v + 0.5);  // crowded rows beside empty cells
-        if (d == 0 && i % 5 == 0) v = 0.3 + 0.2 * (v + 0.5);
-        host.template component<tps::fields::position>(d)[i] = R(v);
+        box.lo[d] = R(-0.5);
+        box.hi[d] = R(0.5);
+        box.periodic[d] = periodic_x && d == 0;
       }
-    tps::particle_set<D, R, test_fields> particles(host);
-    nb::cell_list<D, R, typename TestType::order> cells;
-    cells.cells_per_support(reach);
-    cells.build(particles, box, R(0.124));
-    const auto view = cells.view(particles);
-    thrust::device_vector<double> dv(n), dr(n);
-    thrust::device_vector<int> cv(n), cr(n);
-    thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                     sequence_digest<D, R, 0>{view, thrust::raw_pointer_cast(dv.data()), thrust::raw_pointer_cast(cv.data())});
-    thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
-                     cell_by_cell_digest<D, R>{view, thrust::raw_pointer_cast(dr.data()), thrust::raw_pointer_cast(cr.data())});
-    tps::check_device("cell_by_cell_digest");
-    const thrust::host_vector<int> count_view(cv), count_ref(cr);
-    const thrust::host_vector<double> digest_view(dv), digest_ref(dr);
-    long total = 0;
-    for (int a = 0; a < n; ++a) total += count_ref[a];
-    REQUIRE(total > 10 * n);  // the test has teeth: many neighbours across row boundaries
-    CHECK(count_view == count_ref);
-    CHECK(digest_view == digest_ref);
-  }
+      std::mt19937 rng(17);
+      std::uniform_real_distribution<double> u(-0.5, 0.5);
+      tps::particle_set<D, R, test_fields, tps::memory::host> host(n);
+      for (int i = 0; i < n; ++i)
+        for (int d = 0; d < D; ++d) {
+          double v = u(rng);
+          if (d == 1 && i % 3 == 0) v = -0.5 + 0.1 * (v + 0.5);  // crowded rows beside empty cells
+          if (d == 0 && i % 5 == 0) v = 0.3 + 0.2 * (v + 0.5);
+          host.template component<tps::fields::position>(d)[i] = R(v);
+        }
+      tps::particle_set<D, R, test_fields> particles(host);
+      nb::cell_list<D, R, typename TestType::order> cells;
+      cells.cells_per_support(reach);
+      cells.build(particles, box, R(0.124));
+      const auto view = cells.view(particles);
+      thrust::device_vector<double> dv(n), dr(n);
+      thrust::device_vector<int> cv(n), cr(n);
+      thrust::for_each(
+          thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+          sequence_digest<D, R, 0>{view, thrust::raw_pointer_cast(dv.data()), thrust::raw_pointer_cast(cv.data())});
+      thrust::for_each(
+          thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(n),
+          cell_by_cell_digest<D, R>{view, thrust::raw_pointer_cast(dr.data()), thrust::raw_pointer_cast(cr.data())});
+      tps::check_device("cell_by_cell_digest");
+      const thrust::host_vector<int> count_view(cv), count_ref(cr);
+      const thrust::host_vector<double> digest_view(dv), digest_ref(dr);
+      long total = 0;
+      for (int a = 0; a < n; ++a) total += count_ref[a];
+      REQUIRE(total > 10 * n);  // the test has teeth: many neighbours across row boundaries
+      CHECK(count_view == count_ref);
+      CHECK(digest_view == digest_ref);
+    }
 }
 
 TEMPLATE_TEST_CASE("cell list reorder keeps every field with its particle", "[neighbours][cell_list]",
@@ -396,7 +407,8 @@ TEMPLATE_TEST_CASE("cell list reorder keeps every field with its particle", "[ne
     ++seen[k];
     moved = moved || k != std::uint32_t(i);
     for (int d = 0; d < D; ++d) {
-      CHECK(sorted.template component<tps::fields::position>(d)[i] == host.template component<tps::fields::position>(d)[k]);
+      CHECK(sorted.template component<tps::fields::position>(d)[i] ==
+            host.template component<tps::fields::position>(d)[k]);
       CHECK(sorted.template component<tps::fields::velocity>(d)[i] == R(k * 10 + d));
     }
     CHECK(sorted.template component<tps::fields::density>()[i] == R(1000 + k));
@@ -428,15 +440,16 @@ template <int Dim, class Real, class Set>
 thrust::host_vector<double> digests_by_id(const nb::cell_list<Dim, Real>& cells, Set& p) {
   thrust::device_vector<double> digest(std::size_t(p.size()));
   thrust::for_each(thrust::device, thrust::counting_iterator<int>(0), thrust::counting_iterator<int>(p.size()),
-                   id_sequence_digest<Dim, Real>{cells.view(p),
-                                                 thrust::raw_pointer_cast(p.template component<tps::fields::id>().data()),
-                                                 thrust::raw_pointer_cast(digest.data())});
+                   id_sequence_digest<Dim, Real>{
+                       cells.view(p), thrust::raw_pointer_cast(p.template component<tps::fields::id>().data()),
+                       thrust::raw_pointer_cast(digest.data())});
   tps::check_device("id_sequence_digest");
   return thrust::host_vector<double>(digest);
 }
 }  // namespace
 
-TEST_CASE("appending a tail in cells of its own lists neighbours as one build of both does", "[neighbours][cell_list]") {
+TEST_CASE("appending a tail in cells of its own lists neighbours as one build of both does",
+          "[neighbours][cell_list]") {
   // A decomposed run builds its owned particles, then appends the ghosts (other ranks' cell
   // columns) with append_sorted: every particle must see the same neighbours in the same
   // order as after one build of owned + ghosts, bit for bit (order-sensitive digests by id).
@@ -464,25 +477,25 @@ TEST_CASE("appending a tail in cells of its own lists neighbours as one build of
     return all_h.select(k);
   };
   for (int k : {1, 2})
-  for (bool ties_by_id : {false, true}) {
-    INFO("ties by id " << ties_by_id << ", cells per support " << k);
-    nb::cell_list<2, double> once, twice;
-    once.order_ties_by_id(ties_by_id);
-    twice.order_ties_by_id(ties_by_id);
-    once.cells_per_support(k);
-    twice.cells_per_support(k);
-    tps::particle_set<2, double, test_fields> both(pick(owned_i));
-    both.append(tps::particle_set<2, double, test_fields>(pick(tail_i)));
-    once.build(both, box, support);
-    tps::particle_set<2, double, test_fields> owned(pick(owned_i));
-    twice.build(owned, box, support);
-    twice.append_sorted(owned, tps::particle_set<2, double, test_fields>(pick(tail_i)), box);
-    REQUIRE(owned.size() == n);
-    const auto a = digests_by_id(once, both), b = digests_by_id(twice, owned);
-    int differ = 0;
-    for (int i = 0; i < n; ++i) differ += a[std::size_t(i)] != b[std::size_t(i)];
-    CHECK(differ == 0);
-  }
+    for (bool ties_by_id : {false, true}) {
+      INFO("ties by id " << ties_by_id << ", cells per support " << k);
+      nb::cell_list<2, double> once, twice;
+      once.order_ties_by_id(ties_by_id);
+      twice.order_ties_by_id(ties_by_id);
+      once.cells_per_support(k);
+      twice.cells_per_support(k);
+      tps::particle_set<2, double, test_fields> both(pick(owned_i));
+      both.append(tps::particle_set<2, double, test_fields>(pick(tail_i)));
+      once.build(both, box, support);
+      tps::particle_set<2, double, test_fields> owned(pick(owned_i));
+      twice.build(owned, box, support);
+      twice.append_sorted(owned, tps::particle_set<2, double, test_fields>(pick(tail_i)), box);
+      REQUIRE(owned.size() == n);
+      const auto a = digests_by_id(once, both), b = digests_by_id(twice, owned);
+      int differ = 0;
+      for (int i = 0; i < n; ++i) differ += a[std::size_t(i)] != b[std::size_t(i)];
+      CHECK(differ == 0);
+    }
   SECTION("a tail particle in a cell of the set is refused") {
     nb::cell_list<2, double> cells;
     tps::particle_set<2, double, test_fields> owned(pick(owned_i));
@@ -537,7 +550,9 @@ TEST_CASE("cell list refuses bad input with a clear message", "[neighbours][cell
     CHECK(m.find("is 3; allowed: 1 to 2") != std::string::npos);
     CHECK_THROWS_AS(cells.cells_per_support(0), std::invalid_argument);
   }
-  SECTION("a non-positive support radius") { CHECK(message_of(host, box, 0.0).find("support radius") != std::string::npos); }
+  SECTION("a non-positive support radius") {
+    CHECK(message_of(host, box, 0.0).find("support radius") != std::string::npos);
+  }
   SECTION("an empty domain") {
     box.hi[1] = box.lo[1];
     CHECK(message_of(host, box, 0.1).find("hi > lo") != std::string::npos);

@@ -65,7 +65,8 @@ bool interior(double x, double z, double margin) {
 
 template <template <int, class> class Flux>
 void flux_of_linear_profile() {
-  using sim_t = tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>, tps::sediment_flux<Flux>>>;
+  using sim_t =
+      tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>, tps::sediment_flux<Flux>>>;
   const double a0 = 0.1, slope = 1.0, w0 = 0.05;  // α = a0 + slope z; slip (0, −w0)
   typename sim_t::parameters p;
   p.rho_s = 2650;
@@ -73,7 +74,8 @@ void flux_of_linear_profile() {
   p.fixed_dt = 1e-9;  // one tiny step: the stored rates are those of the state set here
   sim_t sim(block([&](double z) { return a0 + slope * z; }), p);
   auto& ps = sim.particles();
-  thrust::fill(ps.template component<f::sediment_velocity>(1).begin(), ps.template component<f::sediment_velocity>(1).end(), -w0);
+  thrust::fill(ps.template component<f::sediment_velocity>(1).begin(),
+               ps.template component<f::sediment_velocity>(1).end(), -w0);
   sim.step();
   const auto h = sim.host_copy();
   const double margin = 3 * sim.kernel().support_radius();
@@ -99,15 +101,18 @@ TEST_CASE("sediment fluxes reproduce -div(alpha w) for a linear profile", "[oper
 
 template <template <int, class> class Flux>
 void pairwise_exchange() {
-  using sim_t = tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>, tps::sediment_flux<Flux>>>;
+  using sim_t =
+      tps::simulation<2, double, tps::two_phase<tps::density_filter<tps::filters::none>, tps::sediment_flux<Flux>>>;
   typename sim_t::parameters p;
   p.rho_s = 2650;
   p.drag.omega_s = 0.02;
   p.fixed_dt = 1e-9;
   sim_t sim(block([](double z) { return 0.25 + 0.2 * std::sin(40 * z); }), p);
   auto& ps = sim.particles();
-  thrust::fill(ps.template component<f::sediment_velocity>(0).begin(), ps.template component<f::sediment_velocity>(0).end(), 0.03);
-  thrust::fill(ps.template component<f::sediment_velocity>(1).begin(), ps.template component<f::sediment_velocity>(1).end(), -0.07);
+  thrust::fill(ps.template component<f::sediment_velocity>(0).begin(),
+               ps.template component<f::sediment_velocity>(0).end(), 0.03);
+  thrust::fill(ps.template component<f::sediment_velocity>(1).begin(),
+               ps.template component<f::sediment_velocity>(1).end(), -0.07);
   sim.step();
   const auto h = sim.host_copy();
   double total = 0, scale = 0;
@@ -166,7 +171,8 @@ TEST_CASE("mixture Shepard filter: sediment volume kept, rest state unchanged, w
     const auto after = sim.host_copy();
     for (int i = 0; i < after.size(); ++i) {
       CHECK(std::abs(after.component<f::density>()[i] / before.component<f::density>()[i] - 1) <= kRoundoff);
-      CHECK(std::abs(after.component<f::sediment_volume>()[i] / before.component<f::sediment_volume>()[i] - 1) <= kRoundoff);
+      CHECK(std::abs(after.component<f::sediment_volume>()[i] / before.component<f::sediment_volume>()[i] - 1) <=
+            kRoundoff);
     }
   }
   // (2) a checkerboard water density: V_s of every particle kept, α_f + α_s = 1 with the filtered
@@ -192,7 +198,8 @@ TEST_CASE("mixture Shepard filter: sediment volume kept, rest state unchanged, w
       return hi - lo;
     };
     for (int i = 0; i < after.size(); ++i) {
-      CHECK(std::abs(after.component<f::sediment_volume>()[i] / before.component<f::sediment_volume>()[i] - 1) <= kRoundoff);
+      CHECK(std::abs(after.component<f::sediment_volume>()[i] / before.component<f::sediment_volume>()[i] - 1) <=
+            kRoundoff);
       const double alpha = after.component<f::sediment_fraction>()[i];
       const double v = after.component<f::mass>()[i] / after.component<f::density>()[i];
       CHECK(std::abs(alpha * v / after.component<f::sediment_volume>()[i] - 1) <= kRoundoff);

@@ -34,8 +34,8 @@ TEST_CASE("unselected policies store nothing", "[physics][memory]") {
   using base = tps::single_phase<>;
   using sps = tps::single_phase<tps::turbulence<c::smagorinsky_sps>>;
   using laminar = tps::single_phase<tps::viscosity<c::laminar_morris>>;
-  using filtered = tps::single_phase<tps::density_filter<tps::filters::shepard>,
-                                     tps::density_diffusion<c::no_density_diffusion>>;
+  using filtered =
+      tps::single_phase<tps::density_filter<tps::filters::shepard>, tps::density_diffusion<c::no_density_diffusion>>;
   using set_base = tps::particle_set<3, float, base::field_types>;
   // 3D float: x, u, x0, u0, a (5 × 12) + ρ, p, m, ρ0, dρ/dt (5 × 4) + kind (1) + id (4) = 85 bytes
   STATIC_REQUIRE(set_base::field_bytes_per_particle() == 85);

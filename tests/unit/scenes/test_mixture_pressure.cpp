@@ -42,7 +42,8 @@ TEST_CASE("mixture pressure: a scene filling sediment_fraction directly gets the
   p.eos.c0 = 15;
   SECTION("uniform α_s: the same bits as set_sediment") {
     auto s = tank();
-    tps::scenes::set_sediment<2, double>(s, [](const tps::vec<2, double>&) { return 0.3; }, 1000, 2650);
+    tps::scenes::set_sediment<2, double>(
+        s, [](const tps::vec<2, double>&) { return 0.3; }, 1000, 2650);
     const auto a = sim_t::initial_state(s, p), b = sim_t::initial_state(filled_directly(s), p);
     for (int i = 0; i < a.size(); ++i) {
       REQUIRE(a.component<f::density>()[i] == b.component<f::density>()[i]);
@@ -52,8 +53,8 @@ TEST_CASE("mixture pressure: a scene filling sediment_fraction directly gets the
   SECTION("linear α_s: within half a cell of the profile") {
     auto s = tank();
     const double H = 0.2, dx = 0.01, alpha0 = 0.4;
-    tps::scenes::set_sediment<2, double>(s, [=](const tps::vec<2, double>& x) { return alpha0 * (1 - x[1] / H); }, 1000,
-                                         2650);
+    tps::scenes::set_sediment<2, double>(
+        s, [=](const tps::vec<2, double>& x) { return alpha0 * (1 - x[1] / H); }, 1000, 2650);
     const auto direct = tps::scenes::mixture_hydrostatic_pressure(filled_directly(s), 1000, 2650);
     const double kLinearTol = (2650 - 1000) * 9.81 * alpha0 * dx / 2;
     double worst = 0;
@@ -62,7 +63,8 @@ TEST_CASE("mixture pressure: a scene filling sediment_fraction directly gets the
   }
   SECTION("the water-only pressure would be lower: the mixture pressure is what the state holds") {
     auto s = tank();
-    tps::scenes::set_sediment<2, double>(s, [](const tps::vec<2, double>&) { return 0.3; }, 1000, 2650);
+    tps::scenes::set_sediment<2, double>(
+        s, [](const tps::vec<2, double>&) { return 0.3; }, 1000, 2650);
     auto water = filled_directly(s);
     water.sediment_fraction.clear();
     const auto with = sim_t::initial_state(filled_directly(s), p), without = sim_t::initial_state(water, p);
@@ -81,7 +83,8 @@ TEST_CASE("mixture pressure: a scene filling sediment_fraction directly gets the
 TEST_CASE("mixture pressure: the parameters must name the densities the scene's pressure was computed with",
           "[scenes][two_phase]") {
   auto s = tank();
-  tps::scenes::set_sediment<2, double>(s, [](const tps::vec<2, double>&) { return 0.2; }, 1000, 2650);
+  tps::scenes::set_sediment<2, double>(
+      s, [](const tps::vec<2, double>&) { return 0.2; }, 1000, 2650);
   sim_t::parameters p;
   p.eos.c0 = 15;
   p.rho_s = 2500;

@@ -25,10 +25,10 @@ namespace twophase_sph::closures {
 template <int Dim, class Real>
 struct damped_smagorinsky {
   struct params {
-    Real c_s = Real(0.12);      ///< Smagorinsky constant
-    Real alpha_sm = Real(0.58); ///< concentration at which the eddy viscosity vanishes
-    Real exponent = Real(1);    ///< damping exponent n
-    Real schmidt = Real(1);     ///< turbulent Schmidt number Sc
+    Real c_s = Real(0.12);       ///< Smagorinsky constant
+    Real alpha_sm = Real(0.58);  ///< concentration at which the eddy viscosity vanishes
+    Real exponent = Real(1);     ///< damping exponent n
+    Real schmidt = Real(1);      ///< turbulent Schmidt number Sc
   };
   static constexpr const char* name = "damped_smagorinsky";
   static constexpr bool enabled = true;

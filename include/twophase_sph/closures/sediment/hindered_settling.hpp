@@ -31,8 +31,8 @@ namespace twophase_sph::closures {
 template <class Real>
 struct hindered_settling_drag {
   struct params {
-    Real omega_s = Real(0.02); ///< single-grain settling velocity (m/s); see settling_velocity_*
-    Real n = Real(2.65);       ///< hindrance exponent (Wen & Yu 1966; Shi & Yu's 1.65 = n − 1)
+    Real omega_s = Real(0.02);     ///< single-grain settling velocity (m/s); see settling_velocity_*
+    Real n = Real(2.65);           ///< hindrance exponent (Wen & Yu 1966; Shi & Yu's 1.65 = n − 1)
     Real alpha_cap = Real(0.635);  ///< α_s used at most in (1 − α_s)^(2−n) (random close packing)
     /// > 0: the dilute drag coefficient γ0 (kg/(m³ s)) itself, overriding (ρ_s − ρ_f) g / ω_s.
     Real gamma0 = Real(0);

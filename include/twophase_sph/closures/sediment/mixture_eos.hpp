@@ -22,8 +22,8 @@ struct mixture_tait {
   };
   static constexpr const char* name = "mixture_tait";
   params prm;
-  Real b;          ///< ρ_f0 c0² / ξ
-  Real inv_rho_f0; ///< 1/ρ_f0 (the pair loop multiplies instead of dividing)
+  Real b;           ///< ρ_f0 c0² / ξ
+  Real inv_rho_f0;  ///< 1/ρ_f0 (the pair loop multiplies instead of dividing)
   TWOPHASE_SPH_INLINE explicit mixture_tait(const params& p)
       : prm(p), b(p.rho_f0 * p.c0 * p.c0 / p.xi), inv_rho_f0(Real(1) / p.rho_f0) {}
 

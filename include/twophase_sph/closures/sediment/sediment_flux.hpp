@@ -34,7 +34,8 @@ struct slip_upwind_flux {
   template <class Drag>
   slip_upwind_flux(const params& p, const two_phase_context<Real>&, const Drag&) : prm(p) {}
   TWOPHASE_SPH_FORCEINLINE Real pair(const sediment_flux_pair<Real>& s) const {
-    return Real(2) * (s.alpha_a * (s.wa_g > Real(0) ? s.wa_g : Real(0)) + s.alpha_b * (s.wb_g < Real(0) ? s.wb_g : Real(0)));
+    return Real(2) *
+           (s.alpha_a * (s.wa_g > Real(0) ? s.wa_g : Real(0)) + s.alpha_b * (s.wb_g < Real(0) ? s.wb_g : Real(0)));
   }
 };
 

@@ -30,19 +30,19 @@ namespace twophase_sph::closures {
 
 template <class Real>
 struct sediment_pressure_params {
-  Real fr = Real(0.05);          ///< Pa
+  Real fr = Real(0.05);  ///< Pa
   Real r = Real(3);
   Real s = Real(5);
-  Real alpha_low = Real(0.53);   ///< α_*: onset of enduring contact
-  Real alpha_max = Real(0.58);   ///< α^*: maximum packing
+  Real alpha_low = Real(0.53);       ///< α_*: onset of enduring contact
+  Real alpha_max = Real(0.58);       ///< α^*: maximum packing
   Real contact_floor = Real(0.005);  ///< floor of α^* − α_s (see the file comment)
-  Real b = Real(1);              ///< placeholder (see file comment)
-  Real a = Real(0.1);            ///< placeholder
-  Real alpha_s0 = Real(0.6);     ///< placeholder
+  Real b = Real(1);                  ///< placeholder (see file comment)
+  Real a = Real(0.1);                ///< placeholder
+  Real alpha_s0 = Real(0.6);         ///< placeholder
   Real collision_floor = Real(1e-3);
-  Real mu_f = Real(1e-3);        ///< water dynamic viscosity (Pa s)
+  Real mu_f = Real(1e-3);  ///< water dynamic viscosity (Pa s)
   Real grain_diameter = Real(2e-4);
-  Real eta = Real(0.5);          ///< sin 30°
+  Real eta = Real(0.5);  ///< sin 30°
   Real strain_floor = Real(1e-4);
   Real nu_max = Real(0.1);
 };
