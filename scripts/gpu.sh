@@ -5,7 +5,7 @@
 #                                                  packed as .gpubin_pack/<set>.tar.gz
 #   scripts/gpu.sh test OUT [budget_s]             build everything, run every test (`full` included)
 #   scripts/gpu.sh quick OUT [exe[:file] ...]      build and run a few test executables, then the
-#                                                  neighbour benchmark (when device time is scarce)
+#                                                  neighbour benchmark (when GPU time is short)
 #   scripts/gpu.sh all OUT [budget_s]              build everything, every non-`full` test, then the
 #                                                  neighbour and 3D dam-break benchmarks
 #   scripts/gpu.sh validation OUT [budget_s]       the owed validations in priority order (prebuilt
@@ -15,7 +15,7 @@
 #   scripts/gpu.sh scaling OUT [budget_s]          time per step against N up to 3e7 (3D) / 1e8 (2D), resumable
 #
 # The GPU machine has nvcc and CMake but no package registry: stage the headers first with
-# scripts/stage_deps.sh (-> .deps/) and carry .deps; or prebuild here and carry .gpubin_pack:
+# scripts/stage_deps.sh (-> .deps/) and copy .deps along; or prebuild here and copy .gpubin_pack along:
 #   there: mkdir -p .gpubin && tar -C .gpubin -xzf .gpubin_pack/<set>.tar.gz && bash scripts/gpu.sh validation OUT 500
 # Builds use the CMake presets cuda-sm90 (build/gpu) and cuda-sm90-variants (build/gpu-prebuilt, with
 # the A/B variants of the 3D benchmark). Every stage is time-boxed by its budget (default 540 s,
@@ -57,11 +57,11 @@ run_case() {
 
 # ---------------------------------------------------------------------------------------------
 # prebuild [validation|profile]: builds, on this (GPU-less) machine, CUDA binaries still owed a GPU
-# run and stages them in .gpubin/ (git-ignored through .git/info/exclude), so that a device call
-# spends its minutes running rather than compiling. Each set is also packed as
-# .gpubin_pack/<set>.tar.gz (gzip takes a set to about a third), so that both travel in one carry
-# of .gpubin_pack under the device tool's 64 MiB with the tree. Same CUDA 13 toolkit and sm_90 as
-# the device machine; the CUDA runtime is linked statically. The binaries need the device's own
+# run and stages them in .gpubin/ (git-ignored through .git/info/exclude), so that the GPU machine
+# spends its time running rather than compiling. Each set is also packed as
+# .gpubin_pack/<set>.tar.gz (gzip takes a set to about a third), which is small enough to copy
+# along with the tree. Use the same CUDA 13 toolkit and sm_90 as
+# the GPU machine; the CUDA runtime is linked statically. The binaries need the device's own
 # libhdf5_serial.so.103 and libmpi.so.40 (same sonames on Debian 12 and Ubuntu 24.04); the
 # validation stage checks with ldd and says what is missing.
 #   validation: then `bash scripts/gpu.sh validation $OUT 500` there
@@ -94,7 +94,7 @@ stage_prebuild() {
   mkdir -p .gpubin_pack && tar -C .gpubin -czf ".gpubin_pack/$set_name.tar.gz" .
   pack_mb=$(( $(du -cb .gpubin_pack/*.tar.gz | tail -1 | cut -f1) / 1048576 ))
   echo "gpu.sh prebuild: packed .gpubin_pack/$set_name.tar.gz; every pack there: $pack_mb MiB"
-  [ $(( pack_mb + tree_mb )) -lt 62 ] || echo "gpu.sh prebuild: WARNING: the packs and the tree are over the device tool's 64 MiB; remove a pack" >&2
+  [ $(( pack_mb + tree_mb )) -lt 62 ] || echo "gpu.sh prebuild: WARNING: the packs and the tree are over 62 MiB; remove a pack" >&2
 }
 
 # ---------------------------------------------------------------------------------------------
@@ -109,7 +109,7 @@ stage_test() {
 }
 
 # ---------------------------------------------------------------------------------------------
-# quick OUT [executable[:test file] ...]: a short check when device time is scarce: builds the named
+# quick OUT [executable[:test file] ...]: a short check when GPU time is short: builds the named
 # test executables (tests/CMakeLists.txt groups) and the neighbour benchmark, runs each (only the
 # named test file's cases when given; never the `full` label), then the benchmark at a few sizes.
 # Default: unit_foundation:test_particle_set unit_foundation:test_cell_list
@@ -131,7 +131,7 @@ stage_quick() {
 }
 
 # ---------------------------------------------------------------------------------------------
-# all OUT [budget_s]: one device call that does everything a GPU run needs: CUDA build of
+# all OUT [budget_s]: one call on the GPU machine that does everything a GPU run needs: CUDA build of
 # tests, examples and benchmarks; every non-`full` test; the neighbour benchmark up to 10^7
 # particles; the 3D dam-break throughput up to tens of millions of particles (GPU_DAM_DX, default
 # 0.02,0.01,0.006,0.004,0.003). GPU_SKIP_BENCH=1 stops after the tests.
@@ -152,14 +152,14 @@ stage_all() {
 # ---------------------------------------------------------------------------------------------
 # validation OUT [budget_s]: the validations owed a GPU pass, in priority order, each under a time
 # limit. With .gpubin staged by `prebuild validation` nothing is compiled; otherwise the needed
-# targets are built there (carry .deps).
+# targets are built there (with .deps copied along).
 #   0. the quick GPU correctness tests: neighbour search against brute force, 1 against 2 cells per
 #      support radius, restart, CUDA against the host backend (single phase and two-phase);
 #   1. the decomposed-run tests with CUDA ranks (1 and 2 ranks sharing the GPU), when mpiexec is there;
 #   2. the CI-label settling column and Poiseuille 2D tests, side by side, with SPHERIC test 2 at
 #      dx 0.02 m against the Kleefsman et al. (2005) gauges in the background;
 #   3. the `full` label of Poiseuille 2D, hydrostatic and 2D dam break for the rest of the budget.
-# GPU_VALIDATION_STAGES=ci: only step 2's two tests (when little device time is left).
+# GPU_VALIDATION_STAGES=ci: only step 2's two tests (when little GPU time is left).
 stage_validation() {
   out=${1:-build/gpu-out}; budget=${2:-540}
   gpu_info
@@ -220,7 +220,7 @@ stage_validation() {
 }
 
 # ---------------------------------------------------------------------------------------------
-# two-phase OUT MODE [budget_s], time-boxed for the device tool's 10-minute calls:
+# two-phase OUT MODE [budget_s], time-boxed to its budget (default under 10 minutes):
 #   tests  CUDA build of the two-phase tests (+ the long single-phase validations) and a ctest run
 #   bench  CUDA build of the 3D benchmark and the two-phase throughput table (h/dx 1.3 and 2.0, each closure)
 #   all    both, with a shorter benchmark table (GPU_BENCH_S: seconds kept for it, default 150;
@@ -281,7 +281,7 @@ stage_two_phase() {
 }
 
 # ---------------------------------------------------------------------------------------------
-# profile OUT [budget_s] [parts]: the performance measurements (carry .deps, or .gpubin from
+# profile OUT [budget_s] [parts]: the performance measurements (with .deps, or .gpubin from
 # `prebuild profile`: no compiling). parts: a comma list of throughput, ncu, scaling, accuracy
 # (default throughput,ncu,accuracy), so that two calls can share the work.
 # Writes into OUT: gpu.txt, ceilings.csv, throughput.csv (dam_break_3d_benchmark rows of every
